@@ -1,0 +1,1 @@
+// PLACEHOLDER: the browser entry (issue #5 owns this file).

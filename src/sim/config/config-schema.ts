@@ -1,0 +1,177 @@
+import { z } from 'zod';
+
+// The page forbids eval by its Content Security Policy; zod must not try to compile validators.
+z.config({ jitless: true });
+
+/**
+ * The schema of the simulation configuration: one typed object holding every parameter of the
+ * model, with units in the field names (S seconds, M metres, Deg degrees, Hz per second,
+ * Mps metres per second). Defaults live in data/defaults.json; data/README.md gives the source
+ * of every number. The same schema validates imports in the panel and `--config` on the CLI,
+ * and is published as JSON Schema in data/schema/config.schema.json.
+ */
+
+const prob = z.number().min(0).max(1);
+const durationS = z.number().min(0).max(3600);
+const positiveM = z.number().gt(0).max(10000);
+const angleDeg = z.number().min(0).max(360);
+
+/** Four values per target type (paper, Section 4), plus the observed average used by the triangular draw. */
+export const targetRowSchema = z
+  .object({
+    choice: prob.describe('Choice Probability: relative weight of this type when one target is picked among the potential targets'),
+    look: prob.describe('Look Probability: chance to actually look at the picked target'),
+    minS: durationS.describe('Minimum gaze duration, seconds'),
+    maxS: durationS.describe('Maximum gaze duration, seconds'),
+    avgS: durationS.describe('Average gaze duration, seconds (mean of the triangular draw; must lie in [min, max])'),
+  })
+  .strict()
+  .superRefine((row, ctx) => {
+    if (row.minS > row.maxS) ctx.addIssue({ code: 'custom', path: ['minS'], message: `minimum ${row.minS} s is above maximum ${row.maxS} s; expected minS <= maxS` });
+    if (row.avgS < row.minS || row.avgS > row.maxS) ctx.addIssue({ code: 'custom', path: ['avgS'], message: `average ${row.avgS} s is outside [${row.minS}, ${row.maxS}] s; expected minS <= avgS <= maxS` });
+  });
+
+const durationRangeSchema = z
+  .object({ minS: durationS, maxS: durationS, avgS: durationS })
+  .strict()
+  .superRefine((row, ctx) => {
+    if (row.minS > row.maxS) ctx.addIssue({ code: 'custom', path: ['minS'], message: `minimum ${row.minS} s is above maximum ${row.maxS} s; expected minS <= maxS` });
+    if (row.avgS < row.minS || row.avgS > row.maxS) ctx.addIssue({ code: 'custom', path: ['avgS'], message: `average ${row.avgS} s is outside [${row.minS}, ${row.maxS}] s; expected minS <= avgS <= maxS` });
+  });
+
+const fallbackWeightsSchema = z
+  .object({ ground: prob, ahead: prob, left: prob, right: prob, otherSide: prob })
+  .strict()
+  .describe('Relative weights of the fallback directions (never up, up-left or up-right: paper, Study 2)');
+
+const fallbackSchema = z
+  .object({
+    weights: fallbackWeightsSchema,
+    groundOnDecline: prob.describe('Chance that a declined look (gaze aversion) goes to the ground first (paper, Study 2)'),
+    durations: z.object({ ground: durationRangeSchema, other: durationRangeSchema }).strict(),
+  })
+  .strict()
+  .superRefine((f, ctx) => {
+    const w = f.weights;
+    if (w.ground + w.ahead + w.left + w.right + w.otherSide <= 0) ctx.addIssue({ code: 'custom', path: ['weights'], message: 'all fallback weights are zero; expected at least one weight above 0' });
+  });
+
+const distributionSchema = z.enum(['uniform', 'triangular']).describe('uniform(min, max) as in the paper, or triangular on [min, max] with mean avgS');
+
+const zoneRowSchema = z.object({ object: targetRowSchema, person: targetRowSchema }).strict();
+
+export const ZONE_NAMES = ['intimate', 'personal', 'social', 'public', 'extra'] as const;
+export type ZoneName = (typeof ZONE_NAMES)[number];
+
+const waitingTableSchema = z
+  .object({ intimate: zoneRowSchema, personal: zoneRowSchema, social: zoneRowSchema, public: zoneRowSchema, extra: zoneRowSchema })
+  .strict()
+  .superRefine((t, ctx) => {
+    let total = 0;
+    for (const zn of ZONE_NAMES) total += t[zn].object.choice + t[zn].person.choice;
+    if (total <= 0) ctx.addIssue({ code: 'custom', path: [], message: 'all choice probabilities are zero; expected at least one above 0' });
+  });
+
+const walkingTableSchema = z
+  .object({ sameGender: targetRowSchema, oppositeGender: targetRowSchema, shops: targetRowSchema, cars: targetRowSchema, other: targetRowSchema })
+  .strict()
+  .superRefine((t, ctx) => {
+    const total = t.sameGender.choice + t.oppositeGender.choice + t.shops.choice + t.cars.choice + t.other.choice;
+    if (total <= 0) ctx.addIssue({ code: 'custom', path: [], message: 'all choice probabilities are zero; expected at least one above 0' });
+  });
+
+const mixSchema = z.object({ slow: prob, neutral: prob, fast: prob }).strict();
+
+export const simConfigSchema = z
+  .object({
+    version: z.literal(1),
+    seed: z.number().int().min(0).max(4294967295).describe('Seed of the simulation: same seed and configuration give the same trace'),
+    scene: z.string().min(1).max(64).regex(/^[a-z0-9_-]+$/, 'expected a scene name of lowercase letters, digits, - or _').describe('Scene name, a file in data/scenes'),
+    behaviour: z.enum(['model', 'none', 'random']).describe('model: the paper; none: no gaze (baseline); random: purely random gaze (baseline)'),
+    stepHz: z.number().int().min(10).max(240).describe('Fixed simulation steps per simulated second'),
+    perception: z
+      .object({
+        zones: z
+          .object({ intimateM: positiveM, personalM: positiveM, socialM: positiveM, publicM: positiveM, rangeM: positiveM })
+          .strict()
+          .superRefine((zn, ctx) => {
+            const order: [keyof typeof zn, number][] = [['intimateM', zn.intimateM], ['personalM', zn.personalM], ['socialM', zn.socialM], ['publicM', zn.publicM], ['rangeM', zn.rangeM]];
+            for (let i = 1; i < order.length; i++) {
+              if (order[i]![1] <= order[i - 1]![1]) ctx.addIssue({ code: 'custom', path: [order[i]![0]], message: `${order[i]![1]} m is not above ${order[i - 1]![0]} (${order[i - 1]![1]} m); expected increasing zone radii` });
+            }
+          }),
+        blindCones: z.object({ socialDeg: angleDeg, publicDeg: angleDeg }).strict(),
+        view: z
+          .object({ centralDeg: angleDeg, peripheralDeg: angleDeg, rangeM: positiveM })
+          .strict()
+          .superRefine((v, ctx) => {
+            if (v.centralDeg > v.peripheralDeg) ctx.addIssue({ code: 'custom', path: ['centralDeg'], message: `central view ${v.centralDeg} deg is wider than peripheral ${v.peripheralDeg} deg; expected centralDeg <= peripheralDeg` });
+          }),
+        approachSpeedMps: z.number().min(0).max(50),
+      })
+      .strict(),
+    waiting: z.object({ updateHz: z.number().gt(0).max(60), durationDistribution: distributionSchema, table: waitingTableSchema, fallback: fallbackSchema }).strict(),
+    walking: z.object({ updateHz: z.number().gt(0).max(60), durationDistribution: distributionSchema, table: walkingTableSchema, fallback: fallbackSchema }).strict(),
+    memory: z.object({ spanS: durationS, capacity: z.number().int().min(0).max(64), ownObjectsExempt: z.boolean() }).strict(),
+    watchfulness: z
+      .object({ enabled: z.boolean(), interruptProbability: prob, minGazeS: durationS, higherArea: z.boolean(), closerZone: z.boolean() })
+      .strict(),
+    profiles: z
+      .object({
+        extrovertShare: prob,
+        shortGlancerShare: prob,
+        femaleShare: prob,
+        personality: z
+          .object({
+            extrovert: z.object({ personLookScale: z.number().min(0).max(10), personChoiceScale: z.number().min(0).max(10) }).strict(),
+            introvert: z.object({ personLookScale: z.number().min(0).max(10), personChoiceScale: z.number().min(0).max(10) }).strict(),
+          })
+          .strict(),
+        glanceStyle: z
+          .object({
+            short: z.object({ durationSkew: z.number().gt(0).max(10), choiceSharpness: z.number().min(0).max(10), memoryScale: z.number().min(0).max(10) }).strict(),
+            long: z.object({ durationSkew: z.number().gt(0).max(10), choiceSharpness: z.number().min(0).max(10), memoryScale: z.number().min(0).max(10) }).strict(),
+          })
+          .strict(),
+        preferences: z.record(z.enum(['person', 'shop', 'lamp', 'picket', 'car', 'bus', 'bench', 'sign', 'bin', 'shelter', 'phone', 'bag', 'facade']), z.number().min(0).max(100)),
+      })
+      .strict(),
+    realisation: z
+      .object({
+        eyes: z.object({ yawRangeDeg: angleDeg, upDeg: angleDeg, downDeg: angleDeg, peakSpeedDegS: z.number().gt(0).max(2000) }).strict(),
+        head: z.object({ yawRangeDeg: angleDeg, upDeg: angleDeg, downDeg: angleDeg, peakSpeedDegS: z.number().gt(0).max(2000), latencyS: durationS }).strict(),
+        torso: z.object({ yawRangeDeg: angleDeg, peakSpeedDegS: z.number().gt(0).max(2000), thresholdDeg: angleDeg, minGazeS: durationS }).strict(),
+        speedClass: z.object({ slow: z.number().gt(0).max(1), neutral: z.number().gt(0).max(1), fast: z.number().gt(0).max(1) }).strict(),
+        speedClassMix: z.object({ waiting: mixSchema, walking: mixSchema }).strict(),
+        blinks: z
+          .object({
+            gazeShiftThresholdDeg: angleDeg,
+            gazeShiftProbability: prob,
+            leadS: durationS,
+            spontaneousPerMin: z.number().min(0).max(120),
+            minDurationS: durationS,
+            maxDurationS: durationS,
+          })
+          .strict()
+          .superRefine((b, ctx) => {
+            if (b.minDurationS > b.maxDurationS) ctx.addIssue({ code: 'custom', path: ['minDurationS'], message: `minimum ${b.minDurationS} s is above maximum ${b.maxDurationS} s; expected minDurationS <= maxDurationS` });
+          }),
+      })
+      .strict(),
+    crowd: z
+      .object({
+        scale: z.number().gt(0).max(1000).describe('Multiplies every crowd count and spawn rate of the scene'),
+        subjects: z.number().int().min(0).max(200000).nullable().describe('Number of subjects; null keeps the scene default'),
+        ambientGaze: z.enum(['facing', 'model']).describe('Gaze of non-subjects: their own facing, or the same model'),
+      })
+      .strict(),
+    trace: z.object({ sampleHz: z.number().min(0).max(240), tracks: z.boolean() }).strict(),
+  })
+  .strict();
+
+/** The whole configuration, as validated. */
+export type SimConfig = z.infer<typeof simConfigSchema>;
+export type TargetRow = z.infer<typeof targetRowSchema>;
+export type WaitingTable = SimConfig['waiting']['table'];
+export type WalkingTable = SimConfig['walking']['table'];
+export type FallbackConfig = SimConfig['walking']['fallback'];

@@ -1,0 +1,70 @@
+import type { ZoneName } from '../config/config-schema';
+import type { EntityKindName } from '../world/entity-kind';
+import type { GazeModeName } from '../world/world';
+
+/** Why a gaze started: the decision step chose it, the fallback produced it, or watchfulness cut the previous gaze for it. */
+export type GazeReason = 'choice' | 'fallback' | 'interrupted';
+/** Why a gaze ended: its duration elapsed, watchfulness cut it, its target left perception or the scene, or the subject left. */
+export type GazeEndCause = 'elapsed' | 'interrupted' | 'lost' | 'subject-left' | 'run-end';
+export type Situation = 'waiting' | 'walking';
+export type AttentionArea = 1 | 2 | 3;
+
+/**
+ * One gaze of one subject, as observers and traces see it. Times are simulated seconds; `end`
+ * is the planned end while the gaze runs and the actual end once `gaze-end` has been emitted.
+ */
+export interface GazeEvent {
+  /** Sequential id of the gaze in this run (deterministic). */
+  id: number;
+  /** uid of the subject. */
+  agent: number;
+  situation: Situation;
+  start: number;
+  end: number;
+  /** Planned duration drawn at decision time, seconds. */
+  plannedS: number;
+  /** `entity` for a target, else the fallback direction (ground, ahead, left, right, otherSide) or `random`. */
+  direction: GazeModeName;
+  /** uid of the target entity, or null for a direction. */
+  targetId: number | null;
+  targetKind: EntityKindName | null;
+  /**
+   * Decision-table type: waiting `<zone>.object|person` (for example `social.person`), walking one of
+   * sameGender, oppositeGender, shops, cars, other; for a direction, the direction's name.
+   */
+  targetType: string;
+  zone: ZoneName | null;
+  area: AttentionArea | null;
+  /** Distance to the target at decision time, metres (null for a direction). */
+  distanceM: number | null;
+  /** Bearing of the target from the subject's body facing at decision time, degrees, positive to the left (null for a direction). */
+  bearingDeg: number | null;
+  /** The target is on the far side of the road (for the report's "other side" row). */
+  farSide: boolean;
+  reason: GazeReason;
+  endCause: GazeEndCause | null;
+  /** Choice probability of the picked target among the potential targets (normalised), or null. */
+  choiceP: number | null;
+  /** Look probability applied to the picked target, or null. */
+  lookP: number | null;
+  /** Number of potential targets at decision time. */
+  candidates: number;
+}
+
+export type BlinkCause = 'gaze-shift' | 'spontaneous';
+
+/** One blink of one person: lids closing at `start`, open again at `end`, simulated seconds. */
+export interface BlinkEvent {
+  agent: number;
+  start: number;
+  end: number;
+  cause: BlinkCause;
+}
+
+/** Everything observers are told about, in the order it happens. */
+export type SimEvent =
+  | { type: 'gaze-start'; gaze: GazeEvent }
+  | { type: 'gaze-end'; gaze: GazeEvent }
+  | { type: 'blink'; blink: BlinkEvent }
+  | { type: 'spawn'; uid: number; slot: number; time: number }
+  | { type: 'despawn'; uid: number; slot: number; time: number };

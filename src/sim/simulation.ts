@@ -1,0 +1,118 @@
+import type { SimConfig } from './config/config-schema';
+import { parseConfig } from './config/validate-config';
+import { EventBus, type SimEventListener } from './events/event-bus';
+import { RngStreams } from './random/rng-streams';
+import type { SceneDefinition } from './scene/scene-schema';
+import type { SimContext, SimSystem } from './sim-context';
+import { BruteForceIndex } from './spatial/brute-force-index';
+import type { NeighbourIndex } from './spatial/neighbour-index';
+import { World } from './world/world';
+import { CrowdSystem } from './crowd/crowd-system';
+import { IdleGazeSystem } from './behaviour/idle-gaze-system';
+import { RealisationSystem } from './realisation/realisation-system';
+
+export interface SimulationOptions {
+  /** Neighbour index to use; defaults to the brute-force reference until the grid lands. */
+  index?: NeighbourIndex;
+}
+
+/**
+ * The idle-gaze simulation: a world, a scene and a configuration stepped at a fixed rate in
+ * simulated time. One step runs, in this order: crowd motion (spawns, steering, vehicles),
+ * the neighbour index rebuild, the subjects' idle-gaze behaviours (each at its own update
+ * frequency, staggered), and gaze realisation (eyes, head, torso, lids). Observers (traces,
+ * the scene, the panel) subscribe to events and read the world after a step; they send
+ * commands through methods such as `setConfig`, never by writing the state.
+ */
+export class Simulation {
+  readonly ctx: SimContext;
+  readonly crowd: CrowdSystem;
+  readonly gaze: IdleGazeSystem;
+  readonly realisation: RealisationSystem;
+  private readonly systems: SimSystem[];
+  private finished = false;
+
+  constructor(config: SimConfig, scene: SceneDefinition, options: SimulationOptions = {}) {
+    const cfg = parseConfig(config);
+    const world = new World(256);
+    this.ctx = {
+      world,
+      config: cfg,
+      scene,
+      rng: new RngStreams(cfg.seed),
+      events: new EventBus(),
+      index: options.index ?? new BruteForceIndex(),
+      time: 0,
+      stepIndex: 0,
+      dt: 1 / cfg.stepHz,
+    };
+    this.crowd = new CrowdSystem(this.ctx);
+    this.gaze = new IdleGazeSystem(this.ctx);
+    this.realisation = new RealisationSystem(this.ctx);
+    this.systems = [this.crowd, this.gaze, this.realisation];
+    this.crowd.init(this.ctx);
+    this.ctx.index.rebuild(world);
+  }
+
+  get world(): World {
+    return this.ctx.world;
+  }
+  get config(): SimConfig {
+    return this.ctx.config;
+  }
+  get time(): number {
+    return this.ctx.time;
+  }
+  get stepIndex(): number {
+    return this.ctx.stepIndex;
+  }
+
+  /** Subscribes to simulation events; returns an unsubscribe function. */
+  on(listener: SimEventListener): () => void {
+    return this.ctx.events.on(listener);
+  }
+
+  /** Advances one fixed step of 1 / stepHz simulated seconds. */
+  step(): void {
+    const ctx = this.ctx;
+    ctx.stepIndex++;
+    ctx.time = ctx.stepIndex * ctx.dt;
+    this.crowd.update(ctx);
+    ctx.index.rebuild(ctx.world);
+    this.gaze.update(ctx);
+    this.realisation.update(ctx);
+  }
+
+  /** Advances by whole steps until `seconds` more simulated seconds have passed. */
+  runFor(seconds: number): void {
+    const steps = Math.round(seconds * this.ctx.config.stepHz);
+    for (let i = 0; i < steps; i++) this.step();
+  }
+
+  /**
+   * Applies a new configuration live. Values that need a restart (seed, scene, stepHz, crowd
+   * size) are reported in the returned list and not applied; the caller restarts for them.
+   * Throws ConfigError (state untouched) if the configuration is invalid.
+   */
+  setConfig(next: SimConfig): string[] {
+    const cfg = parseConfig(next);
+    const prev = this.ctx.config;
+    const restart: string[] = [];
+    if (cfg.seed !== prev.seed) restart.push('seed');
+    if (cfg.scene !== prev.scene) restart.push('scene');
+    if (cfg.stepHz !== prev.stepHz) restart.push('stepHz');
+    if (cfg.crowd.scale !== prev.crowd.scale) restart.push('crowd.scale');
+    if (cfg.crowd.subjects !== prev.crowd.subjects) restart.push('crowd.subjects');
+    if (restart.length > 0) return restart;
+    this.ctx.config = cfg;
+    for (const s of this.systems) s.onConfig?.(this.ctx);
+    return restart;
+  }
+
+  /** Ends open gazes (end cause run-end) so that every started gaze has a matching end. Idempotent. */
+  finish(): void {
+    if (this.finished) return;
+    this.finished = true;
+    this.gaze.finish(this.ctx);
+  }
+}

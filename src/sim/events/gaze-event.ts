@@ -49,6 +49,8 @@ export interface GazeEvent {
   lookP: number | null;
   /** Number of potential targets at decision time. */
   candidates: number;
+  /** World point looked at, at decision time: [x, y, h] metres (for a direction, a point along it). */
+  targetPoint: [number, number, number];
 }
 
 export type BlinkCause = 'gaze-shift' | 'spontaneous';
@@ -67,4 +69,10 @@ export type SimEvent =
   | { type: 'gaze-end'; gaze: GazeEvent }
   | { type: 'blink'; blink: BlinkEvent }
   | { type: 'spawn'; uid: number; slot: number; time: number }
-  | { type: 'despawn'; uid: number; slot: number; time: number };
+  | { type: 'despawn'; uid: number; slot: number; time: number }
+  /**
+   * Exposure of one subject, emitted when it leaves the scene and at `finish()`: seconds during
+   * which entities of each decision-table type were present (perceived) around it, keyed like
+   * GazeEvent.targetType (for example `social.person`), for the report's Table 1.
+   */
+  | { type: 'exposure'; agent: number; time: number; exposureS: Record<string, number> };

@@ -4,15 +4,15 @@ import { EventBus, type SimEventListener } from './events/event-bus';
 import { RngStreams } from './random/rng-streams';
 import type { SceneDefinition } from './scene/scene-schema';
 import type { SimContext, SimSystem } from './sim-context';
-import { BruteForceIndex } from './spatial/brute-force-index';
 import type { NeighbourIndex } from './spatial/neighbour-index';
+import { UniformGrid } from './spatial/uniform-grid';
 import { World } from './world/world';
 import { CrowdSystem } from './crowd/crowd-system';
 import { IdleGazeSystem } from './behaviour/idle-gaze-system';
 import { RealisationSystem } from './realisation/realisation-system';
 
 export interface SimulationOptions {
-  /** Neighbour index to use; defaults to the brute-force reference until the grid lands. */
+  /** Neighbour index to use; defaults to the uniform grid (BruteForceIndex is the reference it equals). */
   index?: NeighbourIndex;
 }
 
@@ -41,7 +41,7 @@ export class Simulation {
       scene,
       rng: new RngStreams(cfg.seed),
       events: new EventBus(),
-      index: options.index ?? new BruteForceIndex(),
+      index: options.index ?? new UniformGrid(),
       time: 0,
       stepIndex: 0,
       dt: 1 / cfg.stepHz,

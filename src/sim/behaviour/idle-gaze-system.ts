@@ -1,9 +1,636 @@
+import { ZONE_NAMES, type FallbackConfig, type SimConfig } from '../config/config-schema';
+import type { GazeEndCause, GazeEvent, GazeReason, Situation } from '../events/gaze-event';
+import { PerceivedSet, perceive, selectPotentialTargets, type PerceptionParams } from '../attention/potential-targets';
+import { socialPerceptionParams } from '../perception/social-perception';
+import { visualFieldParams } from '../perception/visual-field';
+import { DecisionTable } from '../decision/decision-table';
+import { chooseTarget, choiceWeights, emptyChoice, lookProbability } from '../decision/choose-target';
+import { chooseFallback, fallbackDurations } from '../decision/fallback';
+import { drawDuration, SkewedRng, type DurationDistribution } from '../decision/draw-duration';
+import { GazeMemory } from '../decision/memory';
+import { choiceProfiles, drawProfile, profileIndex, type ChoiceProfile } from '../decision/profile';
+import { DIRECTION_AREA, DIRECTION_ZONE, findInterrupter, interrupts } from '../decision/watchfulness';
+import { dcos, DEG, datan2, dsin } from '../math/det-math';
+import { uniform, type Rng } from '../random/rng-streams';
 import type { SimContext, SimSystem } from '../sim-context';
+import { NeighbourBuffer } from '../spatial/neighbour-index';
+import { ENTITY_KINDS, Gender } from '../world/entity-kind';
+import { Flag, GAZE_MODE_NAMES, GazeMode, type World } from '../world/world';
+import { DecisionLog } from './decision-log';
+import type { GazeInspection } from './gaze-inspection';
 
-/** PLACEHOLDER (issue #2 owns this file): the paper's idle-gaze behaviours for every subject. */
+/** Agent roles: a subject (events, exposure) or an ambient person (config.crowd.ambientGaze 'model': no events). */
+const Role = { none: 0, subject: 1, ambient: 2 } as const;
+/** Decision-table types per agent kept for exposure (the waiting table has 10, walking 5). */
+const MAX_TYPES = 10;
+const NO_TYPE = 255;
+
+/**
+ * The paper's idle-gaze behaviours (Section 4) for every subject, and, with
+ * config.crowd.ambientGaze 'model', for the other people too (without events).
+ *
+ * Per agent, at the situation's update frequency (config.waiting/walking.updateHz, staggered by a
+ * per-agent phase): perceive (social + visual), gather the potential targets by attention-area
+ * priority plus approaching entities, and, if no gaze is running, decide: pick one target by
+ * choice probability (profile biases, memory excluded), look at it with its look probability and
+ * a drawn duration, else fall back to a relative direction. During a gaze, watchfulness may cut it
+ * for a newcomer. Every step: a gaze whose duration elapsed ends (at its planned end time), a gaze
+ * whose target despawned or left the perception range ends as 'lost', and the gaze point is
+ * refreshed so that moving targets are tracked. Between the end of a gaze and the next tick the
+ * eyes hold the last point (CADIA Populus steering semantics); observers see no gaze in that gap.
+ *
+ * Baselines: config.behaviour 'none' (no gaze at all) and 'random' (a uniformly random perceived
+ * entity or a random direction, up included, for uniform(randomGaze.minS, maxS) seconds).
+ *
+ * Per-agent state lives in typed arrays indexed by slot and is re-initialised when the slot's uid
+ * changes. The steady state allocates nothing per tick; events allocate their GazeEvent objects.
+ */
 export class IdleGazeSystem implements SimSystem {
-  constructor(_ctx: SimContext) {}
-  update(_ctx: SimContext): void {}
-  /** Ends all open gazes (reason run-end) so that observers see complete events. */
-  finish(_ctx: SimContext): void {}
+  private situation: Situation;
+  private behaviour: SimConfig['behaviour'] = 'model';
+  private ambient = false;
+  private perception!: PerceptionParams;
+  private table!: DecisionTable;
+  private fallback!: FallbackConfig;
+  private distribution: DurationDistribution = 'uniform';
+  private intervalS = 1;
+  private profiles: ChoiceProfile[] = [];
+  private memory = new GazeMemory(0);
+  private memorySpanS = 10;
+  private ownObjectsExempt = true;
+  private watch!: SimConfig['watchfulness'];
+  private random!: SimConfig['randomGaze'];
+  private groundAheadM = 2.5;
+  private levelM = 10;
+  private sideCos = 0;
+  private sideSin = 1;
+  private otherSideM = 12;
+  private otherSideAheadM = 4;
+  private readonly farSideY: number | null;
+
+  // Per-slot state.
+  private cap = 0;
+  private highSlot = 0;
+  private sUid = new Int32Array(0);
+  private role = new Uint8Array(0);
+  private nextTick = new Float64Array(0);
+  private profile = new Uint8Array(0);
+  private open = new Uint8Array(0);
+  private tgtSlot = new Int32Array(0);
+  private tgtUid = new Int32Array(0);
+  /** Random direction relative to the body: cos/sin of yaw, cos/sin of pitch. */
+  private rndCy = new Float64Array(0);
+  private rndSy = new Float64Array(0);
+  private rndCp = new Float64Array(0);
+  private rndSp = new Float64Array(0);
+  private exposure = new Float64Array(0);
+  private prevCount = new Int32Array(0);
+  private prev: Int32Array[] = [];
+  private gazes: (GazeEvent | null)[] = [];
+  private rngs: (Rng | null)[] = [];
+  private readonly log = new DecisionLog();
+
+  private nextGazeId = 1;
+  private readonly neighbours = new NeighbourBuffer(256);
+  private readonly set = new PerceivedSet(64);
+  private readonly choice = emptyChoice();
+  private readonly skewed = new SkewedRng();
+
+  constructor(ctx: SimContext) {
+    this.situation = ctx.scene.situation;
+    const fy = (ctx.scene as { farSideY?: unknown }).farSideY;
+    this.farSideY = typeof fy === 'number' && Number.isFinite(fy) ? fy : null;
+    this.applyConfig(ctx.config);
+  }
+
+  /** Reads a new configuration live: precomputes cosines, tables and profiles once, not per pair. */
+  onConfig(ctx: SimContext): void {
+    const prevBehaviour = this.behaviour;
+    const prevAmbient = this.ambient;
+    const prevCapacity = this.memory.capacity;
+    this.applyConfig(ctx.config);
+    if (this.memory.capacity !== prevCapacity) this.memory.ensure(this.cap);
+    const w = ctx.world;
+    for (let s = 0; s < this.highSlot; s++) {
+      if (this.sUid[s] === 0) continue;
+      if (this.role[s] === Role.ambient && prevAmbient && !this.ambient) {
+        this.release(ctx, s, 'run-end');
+        if (w.uid[s] !== 0) this.rest(w, s);
+      } else if (this.behaviour === 'none' && prevBehaviour !== 'none') {
+        if (this.open[s] === 1) this.endGaze(ctx, s, 'run-end', ctx.time);
+        this.rest(w, s);
+      }
+    }
+  }
+
+  private applyConfig(cfg: SimConfig): void {
+    this.behaviour = cfg.behaviour;
+    this.ambient = cfg.crowd.ambientGaze === 'model';
+    this.perception = {
+      social: socialPerceptionParams(cfg.perception),
+      visual: visualFieldParams(cfg.perception.view),
+      approachSpeedMps: cfg.perception.approachSpeedMps,
+    };
+    this.table = new DecisionTable(this.situation, cfg);
+    const sit = this.situation === 'waiting' ? cfg.waiting : cfg.walking;
+    this.fallback = sit.fallback;
+    this.distribution = sit.durationDistribution;
+    this.intervalS = 1 / sit.updateHz;
+    this.profiles = choiceProfiles(cfg.profiles);
+    if (cfg.memory.capacity !== this.memory.capacity) this.memory = new GazeMemory(cfg.memory.capacity);
+    this.memorySpanS = cfg.memory.spanS;
+    this.ownObjectsExempt = cfg.memory.ownObjectsExempt;
+    this.watch = cfg.watchfulness;
+    this.random = cfg.randomGaze;
+    const d = cfg.directions;
+    this.groundAheadM = d.groundAheadM;
+    this.levelM = d.levelDistanceM;
+    this.sideCos = dcos(d.sideDeg * DEG);
+    this.sideSin = dsin(d.sideDeg * DEG);
+    this.otherSideM = d.otherSideM;
+    this.otherSideAheadM = d.otherSideAheadM;
+  }
+
+  /** One simulation step for every subject (and ambient person), in ascending slot order. */
+  update(ctx: SimContext): void {
+    const w = ctx.world;
+    this.ensure(w.capacity);
+    const n = Math.max(w.count, this.highSlot);
+    for (let s = 0; s < n; s++) {
+      const f = w.flags[s]!;
+      const live = (f & Flag.active) !== 0 && ((f & Flag.subject) !== 0 || (this.ambient && (f & Flag.person) !== 0));
+      if (this.sUid[s] !== 0 && (this.sUid[s] !== w.uid[s] || !live)) this.release(ctx, s, 'subject-left');
+      if (!live) continue;
+      if (this.sUid[s] === 0) this.initAgent(ctx, s);
+      this.stepAgent(ctx, s);
+    }
+    this.highSlot = w.count;
+  }
+
+  /** Ends every open gaze (endCause run-end) and emits every subject's exposure. */
+  finish(ctx: SimContext): void {
+    for (let s = 0; s < this.highSlot; s++) {
+      if (this.sUid[s] === 0) continue;
+      if (this.open[s] === 1) this.endGaze(ctx, s, 'run-end', ctx.time);
+      if (this.role[s] === Role.subject) this.emitExposure(ctx, s);
+    }
+  }
+
+  // ---------------------------------------------------------------- per-agent lifecycle
+
+  private ensure(n: number): void {
+    if (n <= this.cap) return;
+    const c = Math.max(n, this.cap * 2);
+    const f = (a: Float64Array, k = 1) => { const b = new Float64Array(c * k); b.set(a); return b; };
+    const i = (a: Int32Array) => { const b = new Int32Array(c); b.set(a); return b; };
+    const u = (a: Uint8Array) => { const b = new Uint8Array(c); b.set(a); return b; };
+    this.sUid = i(this.sUid);
+    this.role = u(this.role);
+    this.nextTick = f(this.nextTick);
+    this.profile = u(this.profile);
+    this.open = u(this.open);
+    this.tgtSlot = i(this.tgtSlot);
+    this.tgtUid = i(this.tgtUid);
+    this.rndCy = f(this.rndCy);
+    this.rndSy = f(this.rndSy);
+    this.rndCp = f(this.rndCp);
+    this.rndSp = f(this.rndSp);
+    this.exposure = f(this.exposure, MAX_TYPES);
+    this.prevCount = i(this.prevCount);
+    for (let k = this.cap; k < c; k++) {
+      this.prev.push(new Int32Array(32));
+      this.gazes.push(null);
+      this.rngs.push(null);
+    }
+    this.memory.ensure(c);
+    this.log.ensure(c);
+    this.cap = c;
+  }
+
+  private initAgent(ctx: SimContext, s: number): void {
+    const w = ctx.world;
+    const uid = w.uid[s]!;
+    this.sUid[s] = uid;
+    this.role[s] = w.has(s, Flag.subject) ? Role.subject : Role.ambient;
+    // Streams are created once per agent and kept (rng-streams.ts).
+    const prof = ctx.rng.stream(`agent:${uid}:profile`);
+    const p = drawProfile(prof, ctx.config.profiles);
+    this.profile[s] = profileIndex(p.extrovert, p.shortGlancer);
+    // Stagger the ticks: the first one falls at a per-agent phase within one interval.
+    this.nextTick[s] = ctx.time + prof.next() * this.intervalS;
+    this.rngs[s] = ctx.rng.stream(`agent:${uid}:decide`);
+    this.open[s] = 0;
+    this.gazes[s] = null;
+    this.tgtSlot[s] = -1;
+    this.tgtUid[s] = 0;
+    this.prevCount[s] = 0;
+    this.exposure.fill(0, s * MAX_TYPES, (s + 1) * MAX_TYPES);
+    this.memory.clear(s);
+    this.log.clear(s);
+    this.rest(w, s);
+  }
+
+  /** The agent in slot `s` left (or stopped being tracked): end its gaze, emit its exposure, forget it. */
+  private release(ctx: SimContext, s: number, cause: GazeEndCause): void {
+    if (this.open[s] === 1) this.endGaze(ctx, s, cause, ctx.time);
+    if (this.role[s] === Role.subject) this.emitExposure(ctx, s);
+    this.sUid[s] = 0;
+    this.role[s] = Role.none;
+    this.rngs[s] = null;
+  }
+
+  /** No gaze: mode none, looking level straight ahead. */
+  private rest(w: World, s: number): void {
+    w.gazeMode[s] = GazeMode.none;
+    w.gazeTarget[s] = -1;
+    this.refreshPoint(w, s);
+  }
+
+  private stepAgent(ctx: SimContext, s: number): void {
+    const w = ctx.world;
+    if (this.behaviour === 'none') {
+      w.gazeMode[s] = GazeMode.none;
+      w.gazeTarget[s] = -1;
+    } else {
+      // A gaze whose planned duration has elapsed ends at its planned end time.
+      if (this.open[s] === 1 && ctx.time >= w.gazeEnd[s]!) this.endGaze(ctx, s, 'elapsed', w.gazeEnd[s]!);
+      // A tracked target that despawned or left the perception range is lost.
+      if (w.gazeMode[s] === GazeMode.entity && !this.targetInRange(w, s)) {
+        if (this.open[s] === 1) this.endGaze(ctx, s, 'lost', ctx.time);
+        this.rest(w, s);
+      }
+    }
+    if (ctx.time >= this.nextTick[s]! - 1e-9) {
+      let next = this.nextTick[s]! + this.intervalS;
+      if (next <= ctx.time) next = ctx.time + this.intervalS;
+      this.nextTick[s] = next;
+      this.tick(ctx, s);
+    }
+    this.refreshPoint(w, s);
+  }
+
+  private targetInRange(w: World, s: number): boolean {
+    const t = this.tgtSlot[s]!;
+    if (t < 0 || !w.isActive(t) || w.uid[t] !== this.tgtUid[s]) return false;
+    const dx = w.posX[t]! - w.posX[s]!;
+    const dy = w.posY[t]! - w.posY[s]!;
+    const r = this.perception.social.rangeM;
+    return w.owner[t] === s || dx * dx + dy * dy <= r * r;
+  }
+
+  // ---------------------------------------------------------------- one behaviour tick
+
+  /** Perceives and fills the shared PerceivedSet for agent `s` (types and eligibility included). No random draw. */
+  private perceiveInto(ctx: SimContext, s: number, set: PerceivedSet, buf: NeighbourBuffer): void {
+    const w = ctx.world;
+    ctx.index.query(w, w.posX[s]!, w.posY[s]!, this.perception.social.rangeM, s, buf);
+    perceive(w, s, buf, this.perception, set);
+    selectPotentialTargets(set, this.perception.approachSpeedMps);
+    const g = w.gender[s]!;
+    for (let i = 0; i < set.count; i++) {
+      const e = set.slot[i]!;
+      set.type[i] = this.table.typeOf(set.zone[i]!, set.kind[i]!, w.gender[e]!, g);
+      const remembered = !(this.ownObjectsExempt && w.owner[e] === s) && this.memory.has(s, set.uid[i]!, ctx.time);
+      set.eligible[i] = set.potential[i] === 1 && !remembered ? 1 : 0;
+    }
+  }
+
+  private tick(ctx: SimContext, s: number): void {
+    const set = this.set;
+    this.perceiveInto(ctx, s, set, this.neighbours);
+    if (this.role[s] === Role.subject) {
+      // Exposure (Table 1): seconds during which entities of each type were perceived.
+      const b = s * MAX_TYPES;
+      for (let i = 0; i < set.count; i++) this.exposure[b + set.type[i]!]! += this.intervalS;
+    }
+    if (this.behaviour === 'model') {
+      if (this.open[s] === 1) this.watchTick(ctx, s);
+      if (this.open[s] === 0) this.decideModel(ctx, s, false);
+    } else if (this.behaviour === 'random') {
+      if (this.open[s] === 1 && ctx.world.gazeMode[s] === GazeMode.entity && set.indexOf(this.tgtSlot[s]!, this.tgtUid[s]!) < 0) {
+        this.endGaze(ctx, s, 'lost', ctx.time);
+      }
+      if (this.open[s] === 0) this.decideRandom(ctx, s);
+    }
+    this.storePotentials(s);
+  }
+
+  /** During a gaze: the target is lost if no longer perceived; a newcomer may interrupt (watchfulness). */
+  private watchTick(ctx: SimContext, s: number): void {
+    const w = ctx.world;
+    const set = this.set;
+    let area = DIRECTION_AREA;
+    let zone = DIRECTION_ZONE;
+    if (w.gazeMode[s] === GazeMode.entity) {
+      const i = set.indexOf(this.tgtSlot[s]!, this.tgtUid[s]!);
+      if (i < 0) {
+        this.endGaze(ctx, s, 'lost', ctx.time);
+        this.rest(w, s);
+        return;
+      }
+      area = set.area[i]!;
+      zone = set.zone[i]!;
+    }
+    if (!this.watch.enabled) return;
+    const k = findInterrupter(set, this.prev[s]!, this.prevCount[s]!, area, zone, this.watch);
+    if (k < 0) return;
+    if (!interrupts(this.rngs[s]!, ctx.time - w.gazeStart[s]!, this.watch)) return;
+    this.endGaze(ctx, s, 'interrupted', ctx.time);
+    this.decideModel(ctx, s, true, k);
+  }
+
+  private storePotentials(s: number): void {
+    const set = this.set;
+    let buf = this.prev[s]!;
+    if (buf.length < 2 * set.potentialCount) {
+      buf = new Int32Array(Math.max(2 * set.potentialCount, 2 * buf.length));
+      this.prev[s] = buf;
+    }
+    let n = 0;
+    for (let i = 0; i < set.count; i++) {
+      if (set.potential[i] !== 1) continue;
+      buf[2 * n] = set.slot[i]!;
+      buf[2 * n + 1] = set.uid[i]!;
+      n++;
+    }
+    this.prevCount[s] = n;
+  }
+
+  /** The paper's decision step, or (interrupt >= 0) the look at the newcomer that interrupted the last gaze. */
+  private decideModel(ctx: SimContext, s: number, interrupted: boolean, interrupt = -1): void {
+    const set = this.set;
+    const rng = this.rngs[s]!;
+    const prof = this.profiles[this.profile[s]!]!;
+    if (interrupted) {
+      this.log.push(s, ctx.time, set.uid[interrupt]!, set.type[interrupt]!, 0, 1, false, true, GazeMode.entity, set.potentialCount);
+      this.startEntityGaze(ctx, s, interrupt, 'interrupted', null, null, prof);
+      return;
+    }
+    const c = chooseTarget(set, this.table, prof, rng, this.choice);
+    if (c.index >= 0 && c.looked) {
+      this.log.push(s, ctx.time, set.uid[c.index]!, set.type[c.index]!, c.choiceP, c.lookP, false, false, GazeMode.entity, set.potentialCount);
+      this.startEntityGaze(ctx, s, c.index, 'choice', c.choiceP, c.lookP, prof);
+      return;
+    }
+    const mode = chooseFallback(rng, this.fallback, c.index >= 0);
+    if (c.index >= 0) this.log.push(s, ctx.time, set.uid[c.index]!, set.type[c.index]!, c.choiceP, c.lookP, true, false, mode, set.potentialCount);
+    else this.log.push(s, ctx.time, 0, NO_TYPE, 0, 0, false, false, mode, set.potentialCount);
+    const r = fallbackDurations(this.fallback, mode);
+    const dur = drawDuration(rng, r.minS, r.maxS, r.avgS, this.distribution, prof.durationSkew, this.skewed);
+    this.startDirectionGaze(ctx, s, mode, dur, 'fallback');
+  }
+
+  /** The random baseline: a uniformly random perceived entity (entityShare) or a random direction, up included. */
+  private decideRandom(ctx: SimContext, s: number): void {
+    const set = this.set;
+    const rng = this.rngs[s]!;
+    const r = this.random;
+    if (set.count > 0 && rng.next() < r.entityShare) {
+      const i = Math.min(set.count - 1, Math.floor(rng.next() * set.count));
+      const dur = uniform(rng, r.minS, r.maxS);
+      this.log.push(s, ctx.time, set.uid[i]!, set.type[i]!, 1 / set.count, 1, false, false, GazeMode.entity, set.count);
+      this.beginEntity(ctx, s, i, dur, 'choice', 1 / set.count, 1);
+      return;
+    }
+    const yaw = uniform(rng, -r.yawRangeDeg, r.yawRangeDeg) * DEG;
+    const pitch = uniform(rng, -r.downDeg, r.upDeg) * DEG;
+    this.rndCy[s] = dcos(yaw);
+    this.rndSy[s] = dsin(yaw);
+    this.rndCp[s] = dcos(pitch);
+    this.rndSp[s] = dsin(pitch);
+    const dur = uniform(rng, r.minS, r.maxS);
+    this.log.push(s, ctx.time, 0, NO_TYPE, 0, 0, false, false, GazeMode.random, set.count);
+    this.startDirectionGaze(ctx, s, GazeMode.random, dur, 'fallback');
+  }
+
+  private startEntityGaze(ctx: SimContext, s: number, i: number, reason: GazeReason, choiceP: number | null, lookP: number | null, prof: ChoiceProfile): void {
+    const t = this.set.type[i]!;
+    const tb = this.table;
+    const dur = drawDuration(this.rngs[s]!, tb.minS[t]!, tb.maxS[t]!, tb.avgS[t]!, this.distribution, prof.durationSkew, this.skewed);
+    this.beginEntity(ctx, s, i, dur, reason, choiceP, lookP);
+  }
+
+  private beginEntity(ctx: SimContext, s: number, i: number, durS: number, reason: GazeReason, choiceP: number | null, lookP: number | null): void {
+    const w = ctx.world;
+    const set = this.set;
+    const e = set.slot[i]!;
+    w.gazeMode[s] = GazeMode.entity;
+    w.gazeTarget[s] = e;
+    this.tgtSlot[s] = e;
+    this.tgtUid[s] = set.uid[i]!;
+    const body = w.bodyYaw[s]!;
+    const fx = dcos(body);
+    const fy = dsin(body);
+    const dx = set.dx[i]!;
+    const dy = set.dy[i]!;
+    // Bearing from the body facing, positive to the left (counter-clockwise).
+    const bearingDeg = set.distM[i]! > 0 ? datan2(fx * dy - fy * dx, fx * dx + fy * dy) / DEG : 0;
+    this.begin(ctx, s, durS, {
+      direction: 'entity',
+      targetId: set.uid[i]!,
+      targetKind: ENTITY_KINDS[set.kind[i]!] ?? null,
+      targetType: this.table.names[set.type[i]!]!,
+      zone: ZONE_NAMES[set.zone[i]!] ?? null,
+      area: set.area[i] as 1 | 2 | 3,
+      distanceM: set.distM[i]!,
+      bearingDeg,
+      farSide: w.has(e, Flag.farSide),
+      reason,
+      choiceP,
+      lookP,
+      targetPoint: [w.posX[e]!, w.posY[e]!, w.lookH[e]!],
+    });
+  }
+
+  private startDirectionGaze(ctx: SimContext, s: number, mode: number, durS: number, reason: GazeReason): void {
+    const w = ctx.world;
+    w.gazeMode[s] = mode;
+    w.gazeTarget[s] = -1;
+    this.tgtSlot[s] = -1;
+    this.tgtUid[s] = 0;
+    this.refreshPoint(w, s);
+    const name = GAZE_MODE_NAMES[mode]!;
+    this.begin(ctx, s, durS, {
+      direction: name,
+      targetId: null,
+      targetKind: null,
+      targetType: name,
+      zone: null,
+      area: null,
+      distanceM: null,
+      bearingDeg: null,
+      farSide: mode === GazeMode.otherSide,
+      reason,
+      choiceP: null,
+      lookP: null,
+      targetPoint: [w.gazePointX[s]!, w.gazePointY[s]!, w.gazePointH[s]!],
+    });
+  }
+
+  private begin(ctx: SimContext, s: number, durS: number, g: Omit<GazeEvent, 'id' | 'agent' | 'situation' | 'start' | 'end' | 'plannedS' | 'endCause' | 'candidates'>): void {
+    const w = ctx.world;
+    const subject = this.role[s] === Role.subject;
+    const gaze: GazeEvent = {
+      id: subject ? this.nextGazeId++ : 0,
+      agent: w.uid[s]!,
+      situation: this.situation,
+      start: ctx.time,
+      end: ctx.time + durS,
+      plannedS: durS,
+      ...g,
+      endCause: null,
+      candidates: this.set.potentialCount,
+    };
+    w.gazeStart[s] = gaze.start;
+    w.gazeEnd[s] = gaze.end;
+    this.open[s] = 1;
+    this.gazes[s] = gaze;
+    if (subject) ctx.events.emit({ type: 'gaze-start', gaze: { ...gaze, targetPoint: [...gaze.targetPoint] } });
+  }
+
+  /** Ends the open gaze of `s` at `endS` with `cause`; a looked-at entity is remembered for the memory span. */
+  private endGaze(ctx: SimContext, s: number, cause: GazeEndCause, endS: number): void {
+    const g = this.gazes[s];
+    this.open[s] = 0;
+    this.gazes[s] = null;
+    ctx.world.gazeEnd[s] = endS;
+    if (g === null || g === undefined) return;
+    g.end = endS;
+    g.endCause = cause;
+    if (g.targetId !== null) this.memory.remember(s, g.targetId, endS + this.memorySpanS * this.profiles[this.profile[s]!]!.memoryScale);
+    if (this.role[s] === Role.subject) ctx.events.emit({ type: 'gaze-end', gaze: g });
+  }
+
+  private emitExposure(ctx: SimContext, s: number): void {
+    const exposureS: Record<string, number> = {};
+    const names = this.table.names;
+    for (let t = 0; t < names.length; t++) exposureS[names[t]!] = this.exposure[s * MAX_TYPES + t]!;
+    ctx.events.emit({ type: 'exposure', agent: this.sUid[s]!, time: ctx.time, exposureS });
+  }
+
+  // ---------------------------------------------------------------- gaze point
+
+  /**
+   * The world point the gaze aims at (metres), refreshed every step so that moving targets and a
+   * moving subject are tracked: an entity's position at its look height; the ground a few metres
+   * ahead; ahead/left/right level at eye height; the other side at the scene's farSideY (or
+   * otherSideM to the subject's left when the scene has none); a random direction at levelM.
+   */
+  private refreshPoint(w: World, s: number): void {
+    const mode = w.gazeMode[s]!;
+    const x = w.posX[s]!;
+    const y = w.posY[s]!;
+    const eyeH = w.lookH[s]!;
+    if (mode === GazeMode.entity) {
+      const t = w.gazeTarget[s]!;
+      if (t >= 0) {
+        w.gazePointX[s] = w.posX[t]!;
+        w.gazePointY[s] = w.posY[t]!;
+        w.gazePointH[s] = w.lookH[t]!;
+        return;
+      }
+    }
+    const body = w.bodyYaw[s]!;
+    const fx = dcos(body);
+    const fy = dsin(body);
+    let px = x + this.levelM * fx;
+    let py = y + this.levelM * fy;
+    let ph = eyeH;
+    if (mode === GazeMode.ground) {
+      px = x + this.groundAheadM * fx;
+      py = y + this.groundAheadM * fy;
+      ph = 0;
+    } else if (mode === GazeMode.left || mode === GazeMode.right) {
+      const sn = mode === GazeMode.left ? this.sideSin : -this.sideSin;
+      px = x + this.levelM * (fx * this.sideCos - fy * sn);
+      py = y + this.levelM * (fy * this.sideCos + fx * sn);
+    } else if (mode === GazeMode.otherSide) {
+      px = x + this.otherSideAheadM * fx;
+      py = this.farSideY ?? y + this.otherSideAheadM * fy + this.otherSideM * fx;
+      if (this.farSideY === null) px -= this.otherSideM * fy;
+    } else if (mode === GazeMode.random) {
+      const cy = this.rndCy[s]!;
+      const sy = this.rndSy[s]!;
+      const hl = this.levelM * this.rndCp[s]!;
+      px = x + hl * (fx * cy - fy * sy);
+      py = y + hl * (fy * cy + fx * sy);
+      ph = eyeH + this.levelM * this.rndSp[s]!;
+    }
+    w.gazePointX[s] = px;
+    w.gazePointY[s] = py;
+    w.gazePointH[s] = ph;
+  }
+
+  // ---------------------------------------------------------------- inspection
+
+  /**
+   * Plain data about the agent in `slot` for the browser inspector: its profile, current gaze with
+   * remaining time, the potential targets recomputed now (no random draw is consumed, no state
+   * changes), its memory and its last decisions. Null if the slot holds no tracked agent.
+   */
+  inspect(ctx: SimContext, slot: number): GazeInspection | null {
+    const w = ctx.world;
+    if (slot < 0 || slot >= this.cap || this.sUid[slot] === 0 || w.uid[slot] !== this.sUid[slot]) return null;
+    const pi = this.profile[slot]!;
+    const prof = this.profiles[pi]!;
+    const set = new PerceivedSet(16);
+    this.perceiveInto(ctx, slot, set, new NeighbourBuffer(64));
+    const total = choiceWeights(set, this.table, prof);
+    const targets: GazeInspection['targets'] = [];
+    for (let i = 0; i < set.count; i++) {
+      targets.push({
+        uid: set.uid[i]!,
+        kind: ENTITY_KINDS[set.kind[i]!]!,
+        type: this.table.names[set.type[i]!]!,
+        zone: ZONE_NAMES[set.zone[i]!]!,
+        area: set.area[i] as 1 | 2 | 3,
+        distanceM: set.distM[i]!,
+        closingMps: set.closingMps[i]!,
+        approaching: set.approaching[i] === 1,
+        potential: set.potential[i] === 1,
+        remembered: set.potential[i] === 1 && set.eligible[i] === 0,
+        choiceP: total > 0 ? set.weight[i]! / total : 0,
+        lookP: lookProbability(set, i, this.table, prof),
+      });
+    }
+    const decisions: GazeInspection['decisions'] = [];
+    const lg = this.log;
+    for (let j = 0; j < lg.size[slot]!; j++) {
+      const k = lg.indexOf(slot, j);
+      const t = lg.type[k]!;
+      decisions.push({
+        time: lg.time[k]!,
+        targetId: lg.targetUid[k]! === 0 ? null : lg.targetUid[k]!,
+        targetType: t === NO_TYPE ? null : this.table.names[t]!,
+        choiceP: t === NO_TYPE ? null : lg.choiceP[k]!,
+        lookP: t === NO_TYPE ? null : lg.lookP[k]!,
+        declined: lg.declined[k] === 1,
+        interrupted: lg.interrupted[k] === 1,
+        result: GAZE_MODE_NAMES[lg.mode[k]!]!,
+        candidates: lg.candidates[k]!,
+      });
+    }
+    const g = this.gazes[slot];
+    const gender = w.gender[slot] === Gender.female ? 'female' : w.gender[slot] === Gender.male ? 'male' : 'none';
+    return {
+      uid: this.sUid[slot]!,
+      slot,
+      role: this.role[slot] === Role.subject ? 'subject' : 'ambient',
+      situation: this.situation,
+      behaviour: this.behaviour,
+      profile: { personality: pi >= 2 ? 'extrovert' : 'introvert', glanceStyle: (pi & 1) === 1 ? 'short' : 'long', gender },
+      gaze: g ? { ...g, targetPoint: [...g.targetPoint] } : null,
+      remainingS: g ? Math.max(0, g.end - ctx.time) : 0,
+      nextTickS: this.nextTick[slot]!,
+      targets,
+      memory: this.memory.entries(slot, ctx.time),
+      decisions,
+    };
+  }
+
+  /** uid of the agent's current target, or null (cheap, for overlays). */
+  currentTargetUid(slot: number): number | null {
+    return slot >= 0 && slot < this.cap && this.open[slot] === 1 && this.tgtUid[slot]! !== 0 ? this.tgtUid[slot]! : null;
+  }
 }
+

@@ -15,6 +15,7 @@ const prob = z.number().min(0).max(1);
 const durationS = z.number().min(0).max(3600);
 const positiveM = z.number().gt(0).max(10000);
 const angleDeg = z.number().min(0).max(360);
+const accelDegS2 = z.number().gt(0).max(1000000).describe('Peak angular acceleration, degrees per second squared');
 
 /** Four values per target type (paper, Section 4), plus the observed average used by the triangular draw. */
 export const targetRowSchema = z
@@ -138,19 +139,39 @@ export const simConfigSchema = z
       .strict(),
     realisation: z
       .object({
-        eyes: z.object({ yawRangeDeg: angleDeg, upDeg: angleDeg, downDeg: angleDeg, peakSpeedDegS: z.number().gt(0).max(2000) }).strict(),
-        head: z.object({ yawRangeDeg: angleDeg, upDeg: angleDeg, downDeg: angleDeg, peakSpeedDegS: z.number().gt(0).max(2000), latencyS: durationS }).strict(),
-        torso: z.object({ yawRangeDeg: angleDeg, peakSpeedDegS: z.number().gt(0).max(2000), thresholdDeg: angleDeg, minGazeS: durationS }).strict(),
+        eyes: z.object({ yawRangeDeg: angleDeg, upDeg: angleDeg, downDeg: angleDeg, peakSpeedDegS: z.number().gt(0).max(2000), accelDegS2: accelDegS2 }).strict(),
+        head: z
+          .object({
+            yawRangeDeg: angleDeg,
+            upDeg: angleDeg,
+            downDeg: angleDeg,
+            peakSpeedDegS: z.number().gt(0).max(2000),
+            accelDegS2: accelDegS2,
+            latencyS: durationS,
+            alignment: prob.describe('Head alignment (Pejsa et al. 2015): 0 the head turns only as far as the eyes cannot reach, 1 the head faces the target'),
+          })
+          .strict(),
+        torso: z.object({ yawRangeDeg: angleDeg, peakSpeedDegS: z.number().gt(0).max(2000), accelDegS2: accelDegS2, thresholdDeg: angleDeg, minGazeS: durationS }).strict(),
         speedClass: z.object({ slow: z.number().gt(0).max(1), neutral: z.number().gt(0).max(1), fast: z.number().gt(0).max(1) }).strict(),
-        speedClassMix: z.object({ waiting: mixSchema, walking: mixSchema }).strict(),
+        speedClassMix: z
+          .object({ waiting: mixSchema, walking: mixSchema })
+          .strict()
+          .superRefine((m, ctx) => {
+            for (const k of ['waiting', 'walking'] as const) {
+              if (m[k].slow + m[k].neutral + m[k].fast <= 0) ctx.addIssue({ code: 'custom', path: [k], message: 'all speed-class shares are zero; expected at least one above 0' });
+            }
+          }),
         blinks: z
           .object({
             gazeShiftThresholdDeg: angleDeg,
             gazeShiftProbability: prob,
             leadS: durationS,
             spontaneousPerMin: z.number().min(0).max(120),
+            refractoryS: durationS.describe('Shortest interval between two spontaneous blinks, seconds'),
             minDurationS: durationS,
             maxDurationS: durationS,
+            closeFraction: z.number().gt(0).lt(1).describe('Share of a blink spent closing the lids (the rest reopens them)'),
+            ambientEvents: z.boolean().describe('Also emit blink events for non-subjects (their lids move either way)'),
           })
           .strict()
           .superRefine((b, ctx) => {
@@ -158,6 +179,30 @@ export const simConfigSchema = z
           }),
       })
       .strict(),
+    directions: z
+      .object({
+        groundAheadM: positiveM.describe('Ground gaze: point on the ground this far ahead of the subject, metres'),
+        levelDistanceM: positiveM.describe('Ahead, left, right and random gazes: point this far away at eye height, metres'),
+        sideDeg: angleDeg.describe('Left and right gazes: yaw from the body facing, degrees'),
+        otherSideM: positiveM.describe('Other-side gaze when the scene has no farSideY: point this far to the subject\'s left, metres'),
+        otherSideAheadM: z.number().min(0).max(10000).describe('Other-side gaze: the point is also this far ahead along the facing, metres'),
+      })
+      .strict()
+      .describe('Where the relative-direction (fallback) gazes point'),
+    randomGaze: z
+      .object({
+        entityShare: prob.describe('Random baseline: chance to look at a uniformly random perceived entity (else a random direction)'),
+        minS: durationS,
+        maxS: durationS,
+        yawRangeDeg: angleDeg.describe('Random direction: yaw uniform within +- this of the body facing, degrees'),
+        upDeg: angleDeg.describe('Random direction: pitch up to this above level, degrees'),
+        downDeg: angleDeg.describe('Random direction: pitch down to this below level, degrees'),
+      })
+      .strict()
+      .superRefine((r, ctx) => {
+        if (r.minS > r.maxS) ctx.addIssue({ code: 'custom', path: ['minS'], message: `minimum ${r.minS} s is above maximum ${r.maxS} s; expected minS <= maxS` });
+      })
+      .describe('The purely random gaze baseline (behaviour: random)'),
     crowd: z
       .object({
         scale: z.number().gt(0).max(1000).describe('Multiplies every crowd count and spawn rate of the scene'),

@@ -12,11 +12,14 @@ export class BruteForceIndex implements NeighbourIndex {
     out.clear();
     const r2 = radiusM * radiusM;
     const { flags, posX, posY } = world;
+    // Local copies: an imported binding read in the loop is slow under node's module loaders.
+    const active = Flag.active;
+    const unperceivable = Flag.unperceivable;
     for (let i = 0; i < world.count; i++) {
       if (i === self) continue;
       const f = flags[i]!;
       // Cheapest test first: live and perceivable, then the distance.
-      if ((f & Flag.active) === 0 || (f & Flag.unperceivable) !== 0) continue;
+      if ((f & active) === 0 || (f & unperceivable) !== 0) continue;
       const dx = posX[i]! - x;
       const dy = posY[i]! - y;
       if (dx * dx + dy * dy <= r2) out.push(i);

@@ -18,6 +18,12 @@ export interface UniformGridOptions {
   maxCellsPerEntity?: number;
 }
 
+// Flags copied into module constants: an imported binding read in a hot loop is much slower
+// under node's module loaders (tsx, vitest) than a local constant.
+const ACTIVE = Flag.active;
+/** Indexed iff (flags & SKIP_MASK) === ACTIVE: live and not unperceivable. */
+const SKIP_MASK = Flag.active | Flag.unperceivable;
+
 /** Fewest cells the grid may always use, whatever the number of entities. */
 const MIN_CELL_BUDGET = 1024;
 
@@ -112,7 +118,7 @@ export class UniformGrid implements NeighbourIndex {
     for (let i = 0; i < n; i++) {
       const f = flags[i]!;
       slotCell[i] = -1;
-      if ((f & Flag.active) === 0 || (f & Flag.unperceivable) !== 0) continue;
+      if ((f & SKIP_MASK) !== ACTIVE) continue;
       const x = posX[i]!;
       const y = posY[i]!;
       if (x - x !== 0 || y - y !== 0) {
@@ -137,13 +143,21 @@ export class UniformGrid implements NeighbourIndex {
     let cell = this.cellSizeM;
     let cols = Math.floor(w / cell) + 1;
     let rows = Math.floor(hgt / cell) + 1;
-    while (!(cols * rows <= budget)) {
-      // Grows geometrically; also copes with extents near the float range (w may be Infinity).
-      cell = Math.max(cell * 2, Math.sqrt((w / budget) * (hgt > 0 ? hgt : w)) || cell * 2);
-      if (!Number.isFinite(cell)) { cell = Number.MAX_VALUE; cols = 1; rows = 1; break; }
-      cols = Math.floor(w / cell) + 1;
-      rows = Math.floor(hgt / cell) + 1;
-      if (!Number.isFinite(cols) || !Number.isFinite(rows)) { cols = budget + 1; }
+    if (!(cols * rows <= budget)) {
+      // (w / cell + 1) * (h / cell + 1) <= budget once cell >= (w + h) / (sqrt(budget) - 1).
+      cell = Math.max(cell, (w + hgt) / (Math.sqrt(budget) - 1));
+      for (;;) {
+        if (!Number.isFinite(cell)) {
+          // Extent beyond the float range: one cell (still exact, just not fast).
+          cols = 1;
+          rows = 1;
+          break;
+        }
+        cols = Math.floor(w / cell) + 1;
+        rows = Math.floor(hgt / cell) + 1;
+        if (cols * rows <= budget) break;
+        cell *= 2;
+      }
     }
     this.cellM = cell;
     this.invCellM = 1 / cell;
@@ -173,14 +187,17 @@ export class UniformGrid implements NeighbourIndex {
     const lastRow = rows - 1;
     for (let i = 0; i < n; i++) {
       const f = flags[i]!;
-      if ((f & Flag.active) === 0 || (f & Flag.unperceivable) !== 0) continue;
+      if ((f & SKIP_MASK) !== ACTIVE) continue;
       const x = posX[i]!;
       const y = posY[i]!;
       if (x - x !== 0 || y - y !== 0) continue;
       let cx = Math.floor((x - minX) * inv);
       let cy = Math.floor((y - minY) * inv);
-      if (cx > lastCol) cx = lastCol;
-      if (cy > lastRow) cy = lastRow;
+      // x >= minX, so only rounding at the far edge or a NaN (infinite extent) needs clamping.
+      if (!(cx <= lastCol)) cx = lastCol;
+      if (!(cy <= lastRow)) cy = lastRow;
+      if (!(cx >= 0)) cx = 0;
+      if (!(cy >= 0)) cy = 0;
       const c = cy * cols + cx;
       slotCell[i] = c;
       cellCount[c]!++;
@@ -217,7 +234,7 @@ export class UniformGrid implements NeighbourIndex {
       // Cell range of the query box, padded by a hair so that rounding at the box edge never
       // loses a neighbour the exact test below accepts; clamped to the grid (monotonic).
       const pad = (Math.abs(x) + Math.abs(y) + radiusM) * 1e-9;
-      const reach = radiusM + pad;
+      const reach = Math.abs(radiusM) + pad;
       const inv = this.invCellM;
       const cols = this.cols;
       let c0 = Math.floor((x - reach - this.minX) * inv);
@@ -228,8 +245,11 @@ export class UniformGrid implements NeighbourIndex {
       if (!(r0 >= 0)) r0 = 0;
       if (!(c1 <= cols - 1)) c1 = cols - 1;
       if (!(r1 <= this.rows - 1)) r1 = this.rows - 1;
-      // NaN query coordinates or radius: the reference finds nothing (every comparison fails).
-      if (x - x !== 0 || y - y !== 0) { c0 = 1; c1 = 0; }
+      // A query point that is not finite: scan every cell and let the exact test decide, as the
+      // reference does (it accepts nothing for NaN, everything finite for infinite x and radius).
+      if (x - x !== 0 || y - y !== 0) {
+        c0 = 0; c1 = cols - 1; r0 = 0; r1 = this.rows - 1;
+      }
       if (c0 <= c1) {
         const start = this.cellStart;
         const items = this.cellItems;
@@ -246,7 +266,7 @@ export class UniformGrid implements NeighbourIndex {
               const s = items[k]!;
               if (s === self) continue;
               const f = flags[s]!;
-              if ((f & Flag.active) === 0 || (f & Flag.unperceivable) !== 0) continue;
+              if ((f & SKIP_MASK) !== ACTIVE) continue;
               out.push(s);
             }
           }
@@ -259,7 +279,7 @@ export class UniformGrid implements NeighbourIndex {
         const s = this.oddSlots[j]!;
         if (s === self) continue;
         const f = flags[s]!;
-        if ((f & Flag.active) === 0 || (f & Flag.unperceivable) !== 0) continue;
+        if ((f & SKIP_MASK) !== ACTIVE) continue;
         const dx = posX[s]! - x;
         const dy = posY[s]! - y;
         if (dx * dx + dy * dy <= r2) out.push(s);

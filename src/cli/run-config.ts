@@ -1,0 +1,80 @@
+import { readFileSync } from 'node:fs';
+import type { SimConfig } from '../sim/config/config-schema';
+import { defaultConfig, mergeConfig } from '../sim/config/defaults';
+import { validateConfig } from '../sim/config/validate-config';
+import { calibratedPreset } from '../report/calibrated-defaults';
+import { UsageError } from './cli-args';
+import nonePreset from '../../data/presets/none.json';
+import paperPreset from '../../data/presets/paper.json';
+import randomPreset from '../../data/presets/random.json';
+
+/** Named starting points of a run: the calibrated defaults (default), the plain defaults, the paper's numbers, the two baselines. */
+export const PRESETS = ['calibrated', 'defaults', 'paper', 'none', 'random'] as const;
+export type PresetName = (typeof PRESETS)[number];
+
+function withoutComments(v: unknown): unknown {
+  if (v === null || typeof v !== 'object' || Array.isArray(v)) return v;
+  const out: Record<string, unknown> = {};
+  for (const [k, x] of Object.entries(v as Record<string, unknown>)) if (k !== '$comment') out[k] = withoutComments(x);
+  return out;
+}
+
+/** The partial configuration of a preset. */
+export function presetPatch(name: PresetName): unknown {
+  switch (name) {
+    case 'calibrated': return calibratedPreset();
+    case 'defaults': return {};
+    case 'paper': return withoutComments(paperPreset);
+    case 'none': return mergeConfig(calibratedPreset(), withoutComments(nonePreset));
+    case 'random': return mergeConfig(calibratedPreset(), withoutComments(randomPreset));
+  }
+}
+
+/**
+ * Reads a configuration file (a full configuration or a partial one overlaid on the defaults);
+ * throws UsageError for an unreadable file or malformed JSON.
+ */
+export function readConfigFile(path: string): unknown {
+  let text: string;
+  try {
+    text = readFileSync(path, 'utf8');
+  } catch (e) {
+    throw new UsageError(`--config ${path}: cannot read the file (${(e as NodeJS.ErrnoException).code ?? (e as Error).message})`);
+  }
+  try {
+    const v: unknown = JSON.parse(text);
+    if (v === null || typeof v !== 'object' || Array.isArray(v)) throw new UsageError(`--config ${path}: expected a JSON object (a configuration), got ${Array.isArray(v) ? 'an array' : JSON.stringify(v)}`);
+    return withoutComments(v);
+  } catch (e) {
+    if (e instanceof UsageError) throw e;
+    throw new UsageError(`--config ${path}: malformed JSON (${(e as Error).message})`);
+  }
+}
+
+export interface RunConfigInput {
+  scene: string;
+  preset?: PresetName;
+  configFile?: string;
+  seed?: number;
+  subjects?: number;
+}
+
+/**
+ * The configuration of a headless run: the defaults, then the preset (calibrated by default),
+ * then the --config file, then the flags (scene, seed, subjects). Throws UsageError listing every
+ * invalid field of the result with its path, value and what was expected.
+ */
+export function buildRunConfig(input: RunConfigInput): SimConfig {
+  let cfg: unknown = mergeConfig(defaultConfig(), presetPatch(input.preset ?? 'calibrated'));
+  if (input.configFile !== undefined) cfg = mergeConfig(cfg, readConfigFile(input.configFile));
+  const flags: Record<string, unknown> = { scene: input.scene };
+  if (input.seed !== undefined) flags.seed = input.seed;
+  if (input.subjects !== undefined) flags.crowd = { subjects: input.subjects };
+  cfg = mergeConfig(cfg, flags);
+  const r = validateConfig(cfg);
+  if (!r.ok) {
+    const where = input.configFile !== undefined ? `--config ${input.configFile}` : 'configuration';
+    throw new UsageError(`${where}: invalid configuration:\n${r.issues.map((i) => `  - ${i.message}`).join('\n')}`);
+  }
+  return r.value;
+}

@@ -1,0 +1,164 @@
+import { Group, MeshBasicMaterial, MeshLambertMaterial, RingGeometry } from 'three';
+import { Gender } from '../sim/world/entity-kind';
+import { Flag, type World } from '../sim/world/world';
+import { writeHiddenMatrix, writeYawPitchMatrix } from './coords';
+import { InstancedPool } from './instanced-pool';
+import { Palette, linearRgb } from './palette';
+import {
+  EYE_FWD,
+  EYE_HALF_SPACING,
+  EYE_UP,
+  FIGURE_HEIGHT_M,
+  HIP_H,
+  NECK_H,
+  eyeGeometry,
+  femaleLegsGeometry,
+  headGeometry,
+  lidGeometry,
+  maleLegsGeometry,
+  torsoGeometry,
+} from './person-figure-geometry';
+
+const SKIN = Palette.skin.map(linearRgb);
+const FEMALE = linearRgb(Palette.female);
+const MALE = linearRgb(Palette.male);
+const NEUTRAL = linearRgb(Palette.unknownGender);
+
+/**
+ * Every person of the world drawn as a stylised figure with one InstancedMesh per part
+ * (legs by gender, torso, head by gender, eyes, lids, subject marker), so the number of draw
+ * calls stays the same for any crowd size. `update(world)` writes the instance matrices straight
+ * from the world's realisation arrays (body yaw, torso yaw, head yaw and pitch, eye yaw and
+ * pitch, lid closure) and allocates nothing.
+ */
+export class PeopleView {
+  readonly group = new Group();
+  private readonly legsF: InstancedPool;
+  private readonly legsM: InstancedPool;
+  private readonly torso: InstancedPool;
+  private readonly headF: InstancedPool;
+  private readonly headM: InstancedPool;
+  private readonly eyes: InstancedPool;
+  private readonly lids: InstancedPool;
+  private readonly markers: InstancedPool;
+  private readonly pools: InstancedPool[];
+  /** Number of people drawn in the last update. */
+  people = 0;
+
+  constructor() {
+    this.group.name = 'people';
+    const lambertVC = new MeshLambertMaterial({ vertexColors: true });
+    const g = this.group;
+    this.legsF = new InstancedPool('legs-female', femaleLegsGeometry(), lambertVC, g);
+    this.legsM = new InstancedPool('legs-male', maleLegsGeometry(), lambertVC, g);
+    this.torso = new InstancedPool('torso', torsoGeometry(), lambertVC, g, { color: true });
+    this.headF = new InstancedPool('head-female', headGeometry(true), lambertVC, g, { color: true });
+    this.headM = new InstancedPool('head-male', headGeometry(false), lambertVC, g, { color: true });
+    this.eyes = new InstancedPool('eyes', eyeGeometry(), new MeshBasicMaterial({ vertexColors: true }), g);
+    this.lids = new InstancedPool('lids', lidGeometry(), lambertVC, g, { color: true });
+    const ring = new RingGeometry(0.3, 0.38, 24).rotateX(-Math.PI / 2);
+    this.markers = new InstancedPool(
+      'subject-markers',
+      ring,
+      new MeshBasicMaterial({ color: Palette.subjectMarker, transparent: true, opacity: 0.85, depthWrite: false, toneMapped: false }),
+      g,
+    );
+    this.pools = [this.legsF, this.legsM, this.torso, this.headF, this.headM, this.eyes, this.lids, this.markers];
+  }
+
+  /** Writes every person's parts from the world. */
+  update(world: World): void {
+    const n = world.count;
+    for (const p of this.pools) p.ensure(n * (p === this.eyes || p === this.lids ? 2 : 1));
+    const legsF = this.legsF.matrices;
+    const legsM = this.legsM.matrices;
+    const torso = this.torso.matrices;
+    const torsoC = this.torso.colors;
+    const headF = this.headF.matrices;
+    const headFC = this.headF.colors;
+    const headM = this.headM.matrices;
+    const headMC = this.headM.colors;
+    const eyes = this.eyes.matrices;
+    const lids = this.lids.matrices;
+    const lidsC = this.lids.colors;
+    const markers = this.markers.matrices;
+    let nF = 0;
+    let nM = 0;
+    let nT = 0;
+    let nE = 0;
+    let nMk = 0;
+    let nL = 0;
+    const { flags, posX, posY, bodyYaw, torsoYaw, headYaw, headPitch, eyeYaw, eyePitch, lid, height, gender, uid } = world;
+    const needed = Flag.active | Flag.person;
+    for (let i = 0; i < n; i++) {
+      const f = flags[i]!;
+      if ((f & needed) !== needed) continue;
+      const s = height[i]! / FIGURE_HEIGHT_M;
+      const x = posX[i]!;
+      const z = -posY[i]!;
+      const female = gender[i] === Gender.female;
+      const by = bodyYaw[i]!;
+      const ty = by + torsoYaw[i]!;
+      const hy = ty + headYaw[i]!;
+      const hp = headPitch[i]!;
+      if (female) writeYawPitchMatrix(legsF, nF++ * 16, x, 0, z, by, 0, s, s, s);
+      else writeYawPitchMatrix(legsM, nM++ * 16, x, 0, z, by, 0, s, s, s);
+      writeYawPitchMatrix(torso, nT * 16, x, HIP_H * s, z, ty, 0, s, s, female ? s * 0.88 : s);
+      const tc = female ? FEMALE : gender[i] === Gender.male ? MALE : NEUTRAL;
+      torsoC[nT * 3] = tc[0];
+      torsoC[nT * 3 + 1] = tc[1];
+      torsoC[nT * 3 + 2] = tc[2];
+      nT++;
+      const neckH = NECK_H * s;
+      const skin = SKIN[uid[i]! % SKIN.length]!;
+      const hm = female ? headF : headM;
+      const hc = female ? headFC : headMC;
+      const hi = female ? nF - 1 : nM - 1;
+      writeYawPitchMatrix(hm, hi * 16, x, neckH, z, hy, hp, s, s, s);
+      hc[hi * 3] = skin[0];
+      hc[hi * 3 + 1] = skin[1];
+      hc[hi * 3 + 2] = skin[2];
+      // Eyes: centre in the head frame rotated by R = Ry(hy) Rz(hp) (see coords.ts), then oriented along the gaze.
+      const c = Math.cos(hy);
+      const sn = Math.sin(hy);
+      const cp = Math.cos(hp);
+      const sp = Math.sin(hp);
+      const ey = hy + eyeYaw[i]!;
+      const ep = hp + eyePitch[i]!;
+      const l = lid[i]!;
+      for (let side = -1; side <= 1; side += 2) {
+        const a = EYE_FWD * s;
+        const b = EYE_UP * s;
+        const cc = side * EYE_HALF_SPACING * s;
+        const ex = x + c * cp * a - c * sp * b + sn * cc;
+        const eh = neckH + sp * a + cp * b;
+        const ez = z - sn * cp * a + sn * sp * b + c * cc;
+        writeYawPitchMatrix(eyes, nE++ * 16, ex, eh, ez, ey, ep, s, s, s);
+        if (l > 0.02) writeYawPitchMatrix(lids, nL * 16, ex, eh, ez, hy, hp, s, s * Math.min(1, l), s);
+        else writeHiddenMatrix(lids, nL * 16);
+        lidsC[nL * 3] = skin[0] * 0.92;
+        lidsC[nL * 3 + 1] = skin[1] * 0.92;
+        lidsC[nL * 3 + 2] = skin[2] * 0.92;
+        nL++;
+      }
+      if (f & Flag.subject) writeYawPitchMatrix(markers, nMk++ * 16, x, 0.015, z, 0, 0, s, 1, s);
+    }
+    this.legsF.commit(nF);
+    this.headF.commit(nF);
+    this.legsM.commit(nM);
+    this.headM.commit(nM);
+    this.torso.commit(nT);
+    this.eyes.commit(nE);
+    this.lids.commit(nL);
+    this.markers.commit(nMk);
+    this.people = nT;
+  }
+
+  dispose(): void {
+    const geos = new Set(this.pools.map((p) => p.geometry));
+    const mats = new Set(this.pools.map((p) => p.material));
+    for (const p of this.pools) p.dispose();
+    for (const g of geos) g.dispose();
+    for (const m of mats) m.dispose();
+  }
+}

@@ -1,0 +1,116 @@
+import type { Trace } from '../trace/trace-format';
+import { computeStudy1, STUDY1_WINDOWS, type Study1Result } from './study1-report';
+import { computeTable1, type Table1Result } from './table1-report';
+import { TABLE2_MAPPING_TEXT } from './table2-mapping';
+import { computeTable2, type Table2Result } from './table2-report';
+
+/** Everything `npm run report` shows, computed from the trace alone (printed as text, or as this object with --json). */
+export interface TraceReport {
+  scene: string;
+  situation: 'waiting' | 'walking';
+  seed: number;
+  behaviour: string;
+  durationS: number;
+  subjects: number;
+  gazes: number;
+  mapping: string[];
+  table2: Table2Result;
+  table1: Table1Result;
+  study1: Study1Result;
+}
+
+export function buildReport(trace: Trace): TraceReport {
+  return {
+    scene: trace.scene,
+    situation: trace.situation,
+    seed: trace.seed,
+    behaviour: trace.config.behaviour,
+    durationS: trace.durationS,
+    subjects: trace.people.filter((p) => p.subject).length,
+    gazes: trace.gazes.length,
+    mapping: TABLE2_MAPPING_TEXT,
+    table2: computeTable2(trace),
+    table1: computeTable1(trace),
+    study1: computeStudy1(trace),
+  };
+}
+
+const pct = (v: number | null) => (v === null ? '-' : `${(v * 100).toFixed(1)}%`);
+const sec = (v: number | null, d = 2) => (v === null ? '-' : v.toFixed(d));
+const rel = (v: number | null) => (v === null ? '' : `${v >= 0 ? '+' : ''}${(v * 100).toFixed(0)}%`);
+
+/** Formats rows as a left/right aligned text table (first column left, others right). */
+export function textTable(header: string[], rows: string[][]): string {
+  const w = header.map((h, i) => Math.max(h.length, ...rows.map((r) => (r[i] ?? '').length)));
+  const fmt = (r: string[]) => r.map((c, i) => (i === 0 ? c.padEnd(w[i]!) : c.padStart(w[i]!))).join('  ');
+  return [fmt(header), w.map((n) => '-'.repeat(n)).join('  '), ...rows.map(fmt)].join('\n');
+}
+
+function bar(v: number, max: number, width = 24): string {
+  const n = max > 0 ? Math.round((v / max) * width) : 0;
+  return '#'.repeat(Math.max(0, Math.min(width, n)));
+}
+
+/** The report as human-readable text: Table 2 (walking) and/or Table 1 (waiting) beside the paper, and Study 1's figures. */
+export function formatReport(r: TraceReport): string {
+  const out: string[] = [];
+  out.push(`Trace: scene ${r.scene} (${r.situation}), seed ${r.seed}, behaviour ${r.behaviour}, ${r.durationS.toFixed(1)} s simulated, ${r.subjects} subjects, ${r.gazes} gazes`);
+  const t2 = r.table2;
+  if (r.situation === 'walking' || t2.totalS > 0) {
+    out.push('', 'Table 2 (street): share of gaze time per target type, camera row left out, rest renormalised');
+    if (t2.noGaze) out.push('  (no gazes in the trace: the subjects look ahead, counted as Unknown)');
+    out.push(
+      textTable(
+        ['type', 'sim time s', 'sim %', 'paper %', 'gazes', 'avg s', 'paper avg', 'diff', 'min s', 'max s', 'paper min-max', 'outside'],
+        t2.rows.map((x) => [
+          x.label, x.timeS.toFixed(1), pct(x.share), pct(x.paperShare), String(x.gazes), sec(x.meanDurationS), sec(x.paperAvgS), rel(x.meanDurationRelDiff),
+          sec(x.minDurationS), sec(x.maxDurationS), x.paperMinS === null ? '-' : `${x.paperMinS}-${x.paperMaxS}`, x.paperMinS === null ? '' : String(x.outsidePaperRange),
+        ]),
+      ),
+    );
+    out.push(`Total variation distance to the paper: ${t2.tvd.toFixed(4)} (target <= 0.03)`);
+    out.push('Durations: gazes cut by the end of the run or the subject leaving are left out of avg/min/max ("outside": full gazes outside the paper\'s min-max).');
+    out.push('Mapping of the model onto the paper\'s rows:', ...r.mapping.map((m) => `  - ${m}`));
+  }
+  const t1 = r.table1;
+  if (r.situation === 'waiting' || t1.cells.some((c) => c.lookedS > 0)) {
+    out.push('', 'Table 1 (bus stop): time on target out of time present, per proxemic zone and object/person');
+    out.push(
+      textTable(
+        ['zone', 'type', 'looked s', 'present s', 'sim %', 'paper %', 'diff pp', 'gazes', 'avg s', 'paper avg', 'diff'],
+        t1.cells.map((c) => [
+          c.zone, c.type, c.lookedS.toFixed(1), c.exposureS.toFixed(1), pct(c.share), pct(c.paperShare), c.shareDiff === null ? '-' : (c.shareDiff * 100).toFixed(1),
+          String(c.gazes), sec(c.meanDurationS), sec(c.paperAvgS), rel(c.meanDurationRelDiff),
+        ]),
+      ),
+    );
+    out.push(`Cells with >= ${t1.minExposureS} s present: ${t1.withinShare} of ${t1.qualifying} within 5 pp of the paper; largest difference ${t1.maxShareDiff === null ? '-' : `${(t1.maxShareDiff * 100).toFixed(1)} pp`}; exposure-weighted mean difference ${t1.weightedShareDiff === null ? '-' : `${(t1.weightedShareDiff * 100).toFixed(1)} pp`}`);
+  }
+  const s1 = r.study1;
+  out.push('', `Study 1 observations: per subject, mean glance duration at targets and distinct targets (run split into ${STUDY1_WINDOWS} windows)`);
+  const maxDur = Math.max(0, ...s1.subjects.map((s) => s.meanDurationS ?? 0));
+  const maxT = Math.max(0, ...s1.subjects.map((s) => s.distinctTargets));
+  for (const style of ['short', 'long', null] as const) {
+    const ss = s1.subjects.filter((s) => s.glanceStyle === style);
+    if (ss.length === 0) continue;
+    out.push(`  ${style === null ? 'no profile' : `${style}-glancers`}:`);
+    for (const s of ss) out.push(`    #${String(s.uid).padEnd(5)} dur ${sec(s.meanDurationS).padStart(6)} s ${bar(s.meanDurationS ?? 0, maxDur).padEnd(24)} targets ${String(s.distinctTargets).padStart(4)} ${bar(s.distinctTargets, maxT)}`);
+  }
+  const g = s1.groups;
+  out.push(
+    textTable(
+      ['group', 'subjects', 'mean dur s', 'distinct', ...Array.from({ length: STUDY1_WINDOWS }, (_, i) => `w${i + 1} dur/distinct`)],
+      (['short', 'long'] as const).map((k) => [
+        `${k}-glancers`, String(g[k].subjects), sec(g[k].meanDurationS), sec(g[k].meanDistinctTargets, 1),
+        ...g[k].windows.map((w) => `${sec(w.meanDurationS)}/${sec(w.meanDistinctTargets, 1)}`),
+      ]),
+    ),
+  );
+  out.push(`Short-glancers shorter and with more distinct targets than long-glancers in every window: ${s1.holds === null ? 'n/a (a group is empty)' : s1.holds ? 'yes' : 'NO'}`);
+  return out.join('\n');
+}
+
+/** The report as the --json object (numbers as computed). */
+export function reportJson(r: TraceReport): string {
+  return JSON.stringify(r, null, 2);
+}

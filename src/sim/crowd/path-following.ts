@@ -1,0 +1,41 @@
+import { CrowdAgents, MAX_PATH_POINTS, PointFlag } from './crowd-agents';
+
+/**
+ * Path following: the point a walker heads for is its current waypoint shifted sideways by the
+ * walker's lateral offset (`CrowdAgents.lat`, metres, positive to the left of the segment leading
+ * to the waypoint), so that a crowd spreads over the width of its route instead of walking in
+ * single file. Exact points (spots, doors) are not shifted.
+ *
+ * Writes the target (tile coordinates) to out[0], out[1] and the unit direction of the segment
+ * leading to it to out[2], out[3]; returns the waypoint's flags.
+ */
+export function currentTarget(a: CrowdAgents, slot: number, out: Float64Array): number {
+  const base = slot * MAX_PATH_POINTS;
+  const k = a.pathIdx[slot]!;
+  const n = a.pathLen[slot]!;
+  const px = a.pathX[base + k]!, py = a.pathY[base + k]!;
+  let dx = 1, dy = 0;
+  if (k > 0) { dx = px - a.pathX[base + k - 1]!; dy = py - a.pathY[base + k - 1]!; }
+  else if (n > 1) { dx = a.pathX[base + 1]! - px; dy = a.pathY[base + 1]! - py; }
+  const len = Math.sqrt(dx * dx + dy * dy);
+  if (len > 1e-9) { dx /= len; dy /= len; } else { dx = 1; dy = 0; }
+  out[2] = dx; out[3] = dy;
+  const f = a.pathFlags[base + k]!;
+  if ((f & PointFlag.exact) !== 0) { out[0] = px; out[1] = py; return f; }
+  const lat = a.lat[slot]!;
+  out[0] = px - dy * lat;
+  out[1] = py + dx * lat;
+  return f;
+}
+
+/**
+ * Whether a walker at tile point (x, y) has reached its current target (see currentTarget, whose
+ * results are in t): within `reachM` of it, or past the line through it across the segment.
+ * Exact points need `exactReachM`.
+ */
+export function reachedTarget(x: number, y: number, t: Float64Array, flags: number, reachM: number, exactReachM: number): boolean {
+  const dx = x - t[0]!, dy = y - t[1]!;
+  const d2 = dx * dx + dy * dy;
+  if ((flags & PointFlag.exact) !== 0) return d2 < exactReachM * exactReachM;
+  return d2 < reachM * reachM || dx * t[2]! + dy * t[3]! >= 0;
+}

@@ -1,0 +1,152 @@
+import { datan2, DEG, wrapAngle } from '../math/det-math';
+import type { SceneDefinition } from '../scene/scene-schema';
+import { NeighbourBuffer, type NeighbourIndex } from '../spatial/neighbour-index';
+import type { World } from '../world/world';
+import { avoidPeople, separateHard, type AvoidanceParams } from './collision-avoidance';
+import { CrowdAgents, MAX_PATH_POINTS, PointFlag, Role } from './crowd-agents';
+import type { CrowdLayout } from './crowd-layout';
+import { avoidObstacles, pushOutOfObstacles, type ObstacleParams } from './obstacle-avoidance';
+import { currentTarget, reachedTarget } from './path-following';
+import { StaticObstacles } from './static-obstacles';
+import type { VehicleTraffic } from './vehicle-traffic';
+import { WalkableArea } from './walkable-area';
+
+/** Result of one walker step. */
+export const WalkResult = { walking: 0, arrived: 1 } as const;
+
+/** Exact points (spots, doors) count as reached within this distance, metres. */
+const EXACT_REACH_M = 0.2;
+/** Arrival: a walker slows down over this distance before an exact final point, metres. */
+const ARRIVE_M = 1.0;
+
+/**
+ * Steering of one walking person per step (Reynolds-style behaviours summed into a desired
+ * velocity, then relaxed toward it): path following toward the current waypoint, avoidance of
+ * and separation from other people (neighbours from the simulation's neighbour index, which holds
+ * last step's positions), avoidance of solid objects, a wait at the kerb before a crossing until no
+ * car is near. After the move, hard constraints keep bodies from overlapping, out of objects and
+ * on the sidewalks or crossings. The body turns toward the walking direction at a bounded rate.
+ * Allocates nothing per call.
+ */
+export class PedestrianSteering {
+  readonly obstacles: StaticObstacles;
+  readonly walkable: WalkableArea;
+  private readonly nb = new NeighbourBuffer(64);
+  private readonly target = new Float64Array(4);
+  private readonly acc = new Float64Array(2);
+  private readonly tmp = new Float64Array(2);
+  private readonly pos = new Float64Array(2);
+  private readonly avoid: AvoidanceParams;
+  private readonly obst: ObstacleParams;
+  private readonly senseR: number;
+  private readonly reachM: number;
+  private readonly tau: number;
+  private readonly maxFactor: number;
+  private readonly turnRate: number;
+  private agentsRef: CrowdAgents | null = null;
+  /** Whether the other person in a hard contact moves too (walkers share the correction). */
+  private readonly otherMoves = (j: number): boolean => this.agentsRef !== null && this.agentsRef.role[j] === Role.walker;
+
+  constructor(scene: SceneDefinition, private readonly layout: CrowdLayout) {
+    const st = scene.pedestrians.steering;
+    this.senseR = st.senseRadiusM;
+    this.avoid = { horizonS: st.horizonS, avoidGainMps: st.avoidGainMps, separationGainMps: st.separationGainMps };
+    this.obst = { marginM: st.obstacleMarginM, gainMps: st.obstacleGainMps, lookAheadS: 0.7 };
+    this.reachM = st.waypointReachM;
+    this.tau = st.relaxationS;
+    this.maxFactor = st.maxSpeedFactor;
+    this.turnRate = st.turnRateDegS * DEG;
+    this.obstacles = new StaticObstacles(scene, this.senseR);
+    this.walkable = new WalkableArea(scene, scene.pedestrians.body.radiusM);
+  }
+
+  /**
+   * Moves walker `i` by one step of `dt` seconds. Marks crossing c of its tile busy in
+   * `crossingBusy` while it is on it. Returns WalkResult.arrived when it reached its final point.
+   */
+  step(world: World, agents: CrowdAgents, index: NeighbourIndex, traffic: VehicleTraffic, i: number, dt: number, crossingBusy: Uint8Array): number {
+    this.agentsRef = agents;
+    const L = this.layout;
+    const t = agents.tile[i]!;
+    const ox = L.originX[t]!, oy = L.originY[t]!;
+    let lx = world.posX[i]! - ox, ly = world.posY[i]! - oy;
+    const tg = this.target;
+    const nCross = L.crossXMin.length;
+
+    // Path following, with the wait at the kerb.
+    let flags = currentTarget(agents, i, tg);
+    let hold = false;
+    while (reachedTarget(lx, ly, tg, flags, this.reachM, EXACT_REACH_M)) {
+      const k = agents.pathIdx[i]!;
+      if (k >= agents.pathLen[i]! - 1) return WalkResult.arrived;
+      if ((flags & PointFlag.crossWait) !== 0) {
+        const nx = agents.pathX[i * MAX_PATH_POINTS + k + 1]!;
+        const c = L.crossingAt(nx);
+        if (c >= 0 && traffic.crossingThreatened(world, agents, t, c)) { hold = true; break; }
+        if (c >= 0) crossingBusy[t * nCross + c] = 1;
+      }
+      agents.pathIdx[i] = k + 1;
+      flags = currentTarget(agents, i, tg);
+    }
+
+    const pref = world.prefSpeed[i]!;
+    let dvx = 0, dvy = 0;
+    if (!hold) {
+      const dx = tg[0]! - lx, dy = tg[1]! - ly;
+      const d = Math.sqrt(dx * dx + dy * dy);
+      if (d > 1e-9) {
+        let sp = pref;
+        const last = agents.pathIdx[i]! === agents.pathLen[i]! - 1;
+        if (last && (flags & PointFlag.exact) !== 0 && d < ARRIVE_M) sp = (pref * d) / ARRIVE_M;
+        dvx = (dx / d) * sp; dvy = (dy / d) * sp;
+      }
+    }
+
+    // People and objects.
+    const acc = this.acc;
+    acc[0] = 0; acc[1] = 0;
+    index.query(world, world.posX[i]!, world.posY[i]!, this.senseR, i, this.nb);
+    avoidPeople(world, i, this.nb, agents.comfort[i]!, this.avoid, acc);
+    const r = world.radius[i]!;
+    avoidObstacles(this.obstacles, lx, ly, world.velX[i]!, world.velY[i]!, r, this.obst, acc, this.tmp);
+    dvx += acc[0]!; dvy += acc[1]!;
+    const vmax = pref * this.maxFactor;
+    let s2 = dvx * dvx + dvy * dvy;
+    if (s2 > vmax * vmax) { const s = vmax / Math.sqrt(s2); dvx *= s; dvy *= s; }
+
+    // Relax toward the desired velocity, then move.
+    const k = dt / this.tau < 1 ? dt / this.tau : 1;
+    let vx = world.velX[i]! + (dvx - world.velX[i]!) * k;
+    let vy = world.velY[i]! + (dvy - world.velY[i]!) * k;
+    s2 = vx * vx + vy * vy;
+    if (s2 > vmax * vmax) { const s = vmax / Math.sqrt(s2); vx *= s; vy *= s; }
+    world.velX[i] = vx; world.velY[i] = vy;
+    world.posX[i] = world.posX[i]! + vx * dt;
+    world.posY[i] = world.posY[i]! + vy * dt;
+
+    // Hard constraints: people, then objects, then sidewalks and crossings.
+    separateHard(world, i, this.nb, this.otherMoves);
+    const pos = this.pos;
+    pos[0] = world.posX[i]! - ox; pos[1] = world.posY[i]! - oy;
+    pushOutOfObstacles(this.obstacles, pos, r, this.tmp);
+    if (!this.walkable.contains(pos[0]!, pos[1]!)) { this.walkable.project(pos[0]!, pos[1]!, this.tmp); pos[0] = this.tmp[0]!; pos[1] = this.tmp[1]!; }
+    world.posX[i] = pos[0]! + ox; world.posY[i] = pos[1]! + oy;
+    lx = pos[0]!; ly = pos[1]!;
+
+    // On a crossing: cars stop for it.
+    if (nCross > 0 && ly < this.walkable.roadYMax + 0.3 && ly > this.walkable.roadYMin - 0.3) {
+      const c = L.crossingAt(lx);
+      if (c >= 0) crossingBusy[t * nCross + c] = 1;
+    }
+
+    // The body turns toward the walking direction.
+    if (s2 > 0.04) turnToward(world, i, datan2(vy, vx), this.turnRate * dt);
+    return WalkResult.walking;
+  }
+}
+
+/** Turns the body of `i` toward yaw `goal` (radians) by at most `maxStep` radians. */
+export function turnToward(world: World, i: number, goal: number, maxStep: number): void {
+  const d = wrapAngle(goal - world.bodyYaw[i]!);
+  world.bodyYaw[i] = wrapAngle(world.bodyYaw[i]! + (d > maxStep ? maxStep : d < -maxStep ? -maxStep : d));
+}

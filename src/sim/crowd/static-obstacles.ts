@@ -1,0 +1,118 @@
+import { dcos, dsin, DEG } from '../math/det-math';
+import type { SceneDefinition } from '../scene/scene-schema';
+
+/**
+ * The solid objects and collision-only boxes of one tile, in tile coordinates (metres), with a
+ * coarse bucket grid so that a person finds the few obstacles near it in constant time. Every tile
+ * is an identical copy of the layout, so one table serves all tiles (positions are taken relative
+ * to the tile origin). Boxes are oriented (centre, facing cos/sin, half-length along the facing,
+ * half-width across); round objects are discs.
+ */
+export class StaticObstacles {
+  count = 0;
+  cx: Float64Array;
+  cy: Float64Array;
+  cos: Float64Array;
+  sin: Float64Array;
+  halfL: Float64Array;
+  halfW: Float64Array;
+  /** Disc radius for round obstacles, 0 for boxes. */
+  radius: Float64Array;
+  /** Bucket grid: cell edge (m), origin, size, and the obstacles overlapping each cell (CSR). */
+  readonly cellM = 2;
+  minX = 0;
+  minY = 0;
+  cols = 1;
+  rows = 1;
+  cellStart: Int32Array;
+  cellItems: Int32Array;
+
+  /** `reachM`: how far from an obstacle a query point may be and still need it, metres. */
+  constructor(scene: SceneDefinition, reachM: number) {
+    type Obs = { x: number; y: number; yaw: number; l: number; w: number; round: boolean };
+    const list: Obs[] = [];
+    for (const o of scene.layout.objects) if (o.solid) list.push({ x: o.x, y: o.y, yaw: o.yawDeg * DEG, l: o.lengthM, w: o.widthM, round: o.round });
+    for (const o of scene.layout.obstacles) list.push({ x: o.x, y: o.y, yaw: o.yawDeg * DEG, l: o.lengthM, w: o.widthM, round: false });
+    const n = list.length;
+    this.count = n;
+    this.cx = new Float64Array(n); this.cy = new Float64Array(n);
+    this.cos = new Float64Array(n); this.sin = new Float64Array(n);
+    this.halfL = new Float64Array(n); this.halfW = new Float64Array(n); this.radius = new Float64Array(n);
+    list.forEach((o, i) => {
+      this.cx[i] = o.x; this.cy[i] = o.y;
+      this.cos[i] = dcos(o.yaw); this.sin[i] = dsin(o.yaw);
+      this.halfL[i] = o.l / 2; this.halfW[i] = o.w / 2;
+      this.radius[i] = o.round ? o.l / 2 : 0;
+    });
+    const g = scene.layout.ground;
+    this.minX = g.xMin - reachM;
+    this.minY = g.yMin - reachM;
+    this.cols = Math.max(1, Math.ceil((g.xMax - g.xMin + 2 * reachM) / this.cellM));
+    this.rows = Math.max(1, Math.ceil((g.yMax - g.yMin + 2 * reachM) / this.cellM));
+    const cells = this.cols * this.rows;
+    const buckets: number[][] = [];
+    for (let c = 0; c < cells; c++) buckets.push([]);
+    for (let i = 0; i < n; i++) {
+      // Axis-aligned bounds of the (rotated) obstacle, grown by the reach.
+      const ex = this.radius[i]! > 0 ? this.radius[i]! : Math.abs(this.cos[i]!) * this.halfL[i]! + Math.abs(this.sin[i]!) * this.halfW[i]!;
+      const ey = this.radius[i]! > 0 ? this.radius[i]! : Math.abs(this.sin[i]!) * this.halfL[i]! + Math.abs(this.cos[i]!) * this.halfW[i]!;
+      const c0 = this.colOf(this.cx[i]! - ex - reachM), c1 = this.colOf(this.cx[i]! + ex + reachM);
+      const r0 = this.rowOf(this.cy[i]! - ey - reachM), r1 = this.rowOf(this.cy[i]! + ey + reachM);
+      for (let r = r0; r <= r1; r++) for (let c = c0; c <= c1; c++) buckets[r * this.cols + c]!.push(i);
+    }
+    this.cellStart = new Int32Array(cells + 1);
+    let total = 0;
+    for (let c = 0; c < cells; c++) { this.cellStart[c] = total; total += buckets[c]!.length; }
+    this.cellStart[cells] = total;
+    this.cellItems = new Int32Array(total);
+    let k = 0;
+    for (let c = 0; c < cells; c++) for (const i of buckets[c]!) this.cellItems[k++] = i;
+  }
+
+  private colOf(x: number): number {
+    const c = Math.floor((x - this.minX) / this.cellM);
+    return c < 0 ? 0 : c >= this.cols ? this.cols - 1 : c;
+  }
+  private rowOf(y: number): number {
+    const r = Math.floor((y - this.minY) / this.cellM);
+    return r < 0 ? 0 : r >= this.rows ? this.rows - 1 : r;
+  }
+
+  /** Cell holding tile point (x, y): its obstacles are cellItems[cellStart[c] .. cellStart[c+1]). */
+  cellOf(x: number, y: number): number {
+    return this.rowOf(y) * this.cols + this.colOf(x);
+  }
+
+  /**
+   * Closest point of obstacle `i` to tile point (x, y), written to out[0], out[1]; returns the
+   * signed distance from the point to the obstacle's surface (negative inside), metres.
+   */
+  closest(i: number, x: number, y: number, out: Float64Array): number {
+    const dx = x - this.cx[i]!, dy = y - this.cy[i]!;
+    const r = this.radius[i]!;
+    if (r > 0) {
+      const d = Math.sqrt(dx * dx + dy * dy);
+      if (d < 1e-9) { out[0] = this.cx[i]! + r; out[1] = this.cy[i]!; return -r; }
+      out[0] = this.cx[i]! + (dx / d) * r; out[1] = this.cy[i]! + (dy / d) * r;
+      return d - r;
+    }
+    const c = this.cos[i]!, s = this.sin[i]!;
+    // Into the box frame: u along the facing, v across it.
+    const u = dx * c + dy * s, v = -dx * s + dy * c;
+    const hl = this.halfL[i]!, hw = this.halfW[i]!;
+    let cu = u < -hl ? -hl : u > hl ? hl : u;
+    let cv = v < -hw ? -hw : v > hw ? hw : v;
+    let dist: number;
+    if (cu === u && cv === v) {
+      // Inside: the nearest face.
+      const du = hl - Math.abs(u), dv = hw - Math.abs(v);
+      if (du < dv) { cu = u >= 0 ? hl : -hl; dist = -du; } else { cv = v >= 0 ? hw : -hw; dist = -dv; }
+    } else {
+      const eu = u - cu, ev = v - cv;
+      dist = Math.sqrt(eu * eu + ev * ev);
+    }
+    out[0] = this.cx[i]! + cu * c - cv * s;
+    out[1] = this.cy[i]! + cu * s + cv * c;
+    return dist;
+  }
+}

@@ -1,0 +1,79 @@
+import type { PerceivedSet } from '../attention/potential-targets';
+import { pickWeighted, type Rng } from '../random/rng-streams';
+import { Kind } from '../world/entity-kind';
+import type { DecisionTable } from './decision-table';
+import type { ChoiceProfile } from './profile';
+import { dpow } from './det-pow';
+
+/** Outcome of one decision step (reused object; see chooseTarget). */
+export interface ChoiceResult {
+  /** Index in the PerceivedSet of the picked target, -1 if none could be picked. */
+  index: number;
+  /** Normalised choice probability of the picked target among the eligible ones. */
+  choiceP: number;
+  /** Look probability applied to the picked target. */
+  lookP: number;
+  /** True if the subject looks at it; false if the look was declined (or nothing was picked). */
+  looked: boolean;
+}
+
+export function emptyChoice(): ChoiceResult {
+  return { index: -1, choiceP: 0, lookP: 0, looked: false };
+}
+
+const typeCounts = new Float64Array(32);
+
+/**
+ * Fills `set.weight` with the choice weight of every eligible entry (`set.eligible[i] === 1`,
+ * `set.type[i]` filled) and returns their sum. The Choice Probability is per target TYPE,
+ * normalised over the types present (MODEL.md): a candidate's weight is
+ *   (choice[type] x personChoiceScale if a person x preference[kind] / eligible count of its type) ^ choiceSharpness,
+ * so with a neutral profile the chosen types follow the table's choice values exactly and the
+ * candidates within a type are equally likely.
+ */
+export function choiceWeights(set: PerceivedSet, table: DecisionTable, profile: ChoiceProfile): number {
+  const nt = table.size;
+  for (let t = 0; t < nt; t++) typeCounts[t] = 0;
+  for (let i = 0; i < set.count; i++) if (set.eligible[i] === 1) typeCounts[set.type[i]!]!++;
+  let total = 0;
+  const sharp = profile.choiceSharpness;
+  for (let i = 0; i < set.count; i++) {
+    let w = 0;
+    if (set.eligible[i] === 1) {
+      const t = set.type[i]!;
+      const k = set.kind[i]!;
+      w = (table.choice[t]! * profile.preference[k]! * (k === Kind.person ? profile.personChoiceScale : 1)) / typeCounts[t]!;
+      w = w > 0 ? dpow(w, sharp) : 0;
+    }
+    set.weight[i] = w;
+    total += w;
+  }
+  return total;
+}
+
+/** Look Probability of an entry: the table's look value, times personLookScale for people, capped at 1. */
+export function lookProbability(set: PerceivedSet, i: number, table: DecisionTable, profile: ChoiceProfile): number {
+  const l = table.look[set.type[i]!]! * (set.kind[i] === Kind.person ? profile.personLookScale : 1);
+  return l > 1 ? 1 : l;
+}
+
+/**
+ * The paper's decision step (Section 4): pick a single target among the eligible potential
+ * targets by choice probability (one draw), then look at it or not by its look probability
+ * (a second draw). Writes the outcome to `out` and returns it. No draw if nothing is eligible.
+ */
+export function chooseTarget(set: PerceivedSet, table: DecisionTable, profile: ChoiceProfile, rng: Rng, out: ChoiceResult): ChoiceResult {
+  out.index = -1;
+  out.choiceP = 0;
+  out.lookP = 0;
+  out.looked = false;
+  const total = choiceWeights(set, table, profile);
+  if (!(total > 0)) return out;
+  const i = pickWeighted(rng, set.weight, set.count);
+  if (i < 0) return out;
+  out.index = i;
+  out.choiceP = set.weight[i]! / total;
+  out.lookP = lookProbability(set, i, table, profile);
+  out.looked = rng.next() < out.lookP;
+  return out;
+}

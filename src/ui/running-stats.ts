@@ -1,0 +1,118 @@
+import table1Json from '../../data/paper/table1.json';
+import table2Json from '../../data/paper/table2.json';
+import type { GazeEvent, SimEvent, Situation } from '../sim/events/gaze-event';
+
+/** One row of the live statistics: simulated gaze-time share and mean duration beside the paper's. */
+export interface StatsRow {
+  key: string;
+  label: string;
+  /** Share of all gaze time (street) or of presence time looked at (bus stop), 0..1; null when unknown. */
+  share: number | null;
+  meanS: number | null;
+  count: number;
+  paperShare: number | null;
+  paperMeanS: number | null;
+}
+
+/** The street rows: Table 2 without the camera row (renormalised, MODEL.md) plus "other" objects, which Table 2 has no row for. */
+const STREET_ROWS = ['sameGender', 'oppositeGender', 'shops', 'cars', 'other', 'ground', 'otherSide', 'unknown'] as const;
+
+interface Table2Row { row: string; label: string; share: number; avgS: number | null }
+interface Table1Cell { zone: string; type: string; share: number; avgDurationS: number | null }
+
+const T2 = (table2Json as { rows: Table2Row[] }).rows;
+const T1 = (table1Json as { cells: Table1Cell[] }).cells;
+const CAMERA = T2.find((r) => r.row === 'camera')?.share ?? 0;
+
+/**
+ * The street row of a gaze: an entity on the far side of the road counts as "other side" (as in
+ * the report), an entity otherwise by its walking category, the ground and other-side directions
+ * as themselves, and ahead, left, right and random directions as "unknown" (no visible target).
+ */
+export function streetRowOf(g: Pick<GazeEvent, 'direction' | 'targetType' | 'farSide'>): string {
+  if (g.direction === 'entity') return g.farSide ? 'otherSide' : g.targetType;
+  if (g.direction === 'ground') return 'ground';
+  if (g.direction === 'otherSide') return 'otherSide';
+  return 'unknown';
+}
+
+/**
+ * Running statistics of the current run for the live chart, fed with simulation events: per
+ * target type the gaze time and count of ended gazes; for the bus stop also the presence time
+ * per type from exposure summaries (looked share = gaze time / presence time, as Table 1).
+ */
+export class RunningStats {
+  private readonly timeS = new Map<string, number>();
+  private readonly count = new Map<string, number>();
+  private readonly exposureS = new Map<string, number>();
+  private total = 0;
+  situation: Situation;
+
+  constructor(situation: Situation) {
+    this.situation = situation;
+  }
+
+  reset(situation: Situation): void {
+    this.situation = situation;
+    this.timeS.clear();
+    this.count.clear();
+    this.exposureS.clear();
+    this.total = 0;
+  }
+
+  /** Feeds one simulation event (only gaze ends and exposures count). */
+  add(e: SimEvent): void {
+    if (e.type === 'gaze-end') this.addGaze(e.gaze);
+    else if (e.type === 'exposure') for (const [k, v] of Object.entries(e.exposureS)) this.exposureS.set(k, (this.exposureS.get(k) ?? 0) + v);
+  }
+
+  addGaze(g: GazeEvent | Pick<GazeEvent, 'direction' | 'targetType' | 'farSide' | 'start' | 'end' | 'situation'>): void {
+    const key = this.situation === 'walking' ? streetRowOf(g) : g.direction === 'entity' ? g.targetType : 'fallback';
+    const d = Math.max(0, g.end - g.start);
+    this.timeS.set(key, (this.timeS.get(key) ?? 0) + d);
+    this.count.set(key, (this.count.get(key) ?? 0) + 1);
+    this.total += d;
+  }
+
+  /** Number of ended gazes counted. */
+  get gazes(): number {
+    let n = 0;
+    for (const v of this.count.values()) n += v;
+    return n;
+  }
+
+  /** The rows for the chart, in the paper's order. */
+  rows(): StatsRow[] {
+    const mean = (k: string) => {
+      const n = this.count.get(k) ?? 0;
+      return n > 0 ? (this.timeS.get(k) ?? 0) / n : null;
+    };
+    if (this.situation === 'walking') {
+      return STREET_ROWS.map((key) => {
+        const p = T2.find((r) => r.row === key);
+        return {
+          key,
+          label: p?.label ?? (key === 'other' ? 'Other objects' : key),
+          share: this.total > 0 ? (this.timeS.get(key) ?? 0) / this.total : null,
+          meanS: mean(key),
+          count: this.count.get(key) ?? 0,
+          paperShare: p ? p.share / (1 - CAMERA) : null,
+          paperMeanS: p?.avgS ?? null,
+        };
+      });
+    }
+    return T1.map((c) => {
+      const key = `${c.zone}.${c.type}`;
+      const exp = this.exposureS.get(key) ?? 0;
+      return {
+        key,
+        label: `${c.zone} ${c.type}`,
+        share: exp > 0 ? Math.min(1, (this.timeS.get(key) ?? 0) / exp) : null,
+        meanS: mean(key),
+        count: this.count.get(key) ?? 0,
+        paperShare: c.share,
+        paperMeanS: c.avgDurationS,
+      };
+    });
+  }
+}

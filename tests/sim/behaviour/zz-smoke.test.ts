@@ -1,0 +1,20 @@
+import { it } from 'vitest';
+import { harness, addPerson, addObject, gazeEvents } from './gaze-test-world';
+it('smoke', () => {
+  const h = harness('walking');
+  const w = h.ctx.world;
+  const s = addPerson(w, 0, 0, { subject: true, vx: 1.3, yaw: 0, gender: 'female' });
+  addObject(w, 'phone', 0, 0, { owner: s });
+  for (let i = 0; i < 8; i++) addObject(w, 'shop', i * 4, 3);
+  for (let i = 0; i < 5; i++) addPerson(w, 5 + i * 5, 1, { vx: -1.2, yaw: Math.PI, gender: i % 2 ? 'male' : 'female' });
+  addObject(w, 'car', 30, -4, { vx: -8 });
+  h.run(20);
+  h.finish();
+  const g = gazeEvents(h.events);
+  const types: Record<string, number> = {};
+  for (const e of g) if (e.type === 'gaze-end') types[e.gaze.targetType + ':' + e.gaze.endCause] = (types[e.gaze.targetType + ':' + e.gaze.endCause] ?? 0) + 1;
+  console.log(g.length, types);
+  console.log(JSON.stringify(g.slice(0, 3), null, 0));
+  console.log(h.events.filter(e => e.type === 'exposure'));
+  console.log(JSON.stringify(h.gaze.inspect(h.ctx, s)).slice(0, 1500));
+});

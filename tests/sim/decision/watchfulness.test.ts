@@ -1,0 +1,103 @@
+import { describe, expect, it } from 'vitest';
+import { PerceivedSet } from '../../../src/sim/attention/potential-targets';
+import { DIRECTION_AREA, DIRECTION_ZONE, findInterrupter, interrupts } from '../../../src/sim/decision/watchfulness';
+import { configWith } from '../../../src/sim/config/defaults';
+import { Zone } from '../../../src/sim/perception/social-perception';
+import { Kind } from '../../../src/sim/world/entity-kind';
+import { addObject, addPerson, gazeEvents, harness } from '../behaviour/gaze-test-world';
+
+const watch = configWith({}).watchfulness;
+
+/** A set of eligible potential targets given as [slot, area, zone]. */
+function setOf(rows: [number, number, number][]): PerceivedSet {
+  const set = new PerceivedSet(4);
+  for (const [slot, area, zone] of rows) {
+    const i = set.push(slot, slot + 100, Kind.person, zone, area, 1, 1, 1, 0, 0);
+    set.potential[i] = 1;
+    set.eligible[i] = 1;
+  }
+  return set;
+}
+const prevOf = (slots: number[]) => Int32Array.from(slots.flatMap((s) => [s, s + 100]));
+
+describe('watchfulness: a newcomer in a higher-priority area or a closer zone can cut a gaze short', () => {
+  it('a new entity in a better area than the current target is found; one present at the last tick is not', () => {
+    const set = setOf([[1, 1, Zone.social], [4, 1, Zone.social]]);
+    expect(findInterrupter(set, prevOf([1]), 1, 2, Zone.social, watch)).toBe(1); // slot 4 is new
+    expect(findInterrupter(set, prevOf([1, 4]), 2, 2, Zone.social, watch)).toBe(-1);
+  });
+  it('a slot reused by a different entity (new uid) counts as new', () => {
+    const set = setOf([[1, 1, Zone.social]]);
+    expect(findInterrupter(set, Int32Array.from([1, 999]), 1, 2, Zone.public, watch)).toBe(0);
+  });
+  it('a newcomer in the same area and a farther zone does not qualify; a closer zone does', () => {
+    const set = setOf([[2, 1, Zone.public]]);
+    expect(findInterrupter(set, prevOf([]), 0, 1, Zone.social, watch)).toBe(-1);
+    const closer = setOf([[2, 1, Zone.personal]]);
+    expect(findInterrupter(closer, prevOf([]), 0, 1, Zone.social, watch)).toBe(0);
+  });
+  it('each criterion can be switched off, and the whole check disabled', () => {
+    const set = setOf([[2, 1, Zone.public]]);
+    expect(findInterrupter(set, prevOf([]), 0, 2, Zone.social, { ...watch, higherArea: false })).toBe(-1);
+    const closer = setOf([[2, 2, Zone.personal]]);
+    expect(findInterrupter(closer, prevOf([]), 0, 2, Zone.social, { ...watch, closerZone: false })).toBe(-1);
+    expect(findInterrupter(closer, prevOf([]), 0, 2, Zone.social, { ...watch, enabled: false })).toBe(-1);
+  });
+  it('during a direction gaze any new potential target qualifies; an ineligible one (in memory) never', () => {
+    const set = setOf([[3, 3, Zone.extra]]);
+    expect(findInterrupter(set, prevOf([]), 0, DIRECTION_AREA, DIRECTION_ZONE, watch)).toBe(0);
+    set.eligible[0] = 0;
+    expect(findInterrupter(set, prevOf([]), 0, DIRECTION_AREA, DIRECTION_ZONE, watch)).toBe(-1);
+  });
+  it('the best newcomer wins: best area, then closest zone', () => {
+    const set = setOf([[1, 2, Zone.personal], [2, 1, Zone.public], [3, 1, Zone.social]]);
+    expect(findInterrupter(set, prevOf([]), 0, DIRECTION_AREA, DIRECTION_ZONE, watch)).toBe(2);
+  });
+  it('no interruption before minGazeS; after it, with interruptProbability', () => {
+    const always = { next: () => 0 };
+    expect(interrupts(always, 0.1, { ...watch, minGazeS: 0.2 })).toBe(false);
+    expect(interrupts(always, 0.2, { ...watch, minGazeS: 0.2 })).toBe(true);
+    expect(interrupts({ next: () => 0.6 }, 1, { ...watch, interruptProbability: 0.5 })).toBe(false);
+  });
+});
+
+describe('watchfulness in the running behaviour', () => {
+  /** A waiting subject gazing at a far lamp for 20 s; a person steps in 2 m ahead at t = 3 s. */
+  function scenario(patch: unknown) {
+    const h = harness('waiting', {
+      seed: 2,
+      waiting: { table: { extra: { object: { look: 1, minS: 20, maxS: 20, avgS: 20 } } } },
+      watchfulness: { interruptProbability: 1, minGazeS: 0.2 },
+      ...(patch as object),
+    });
+    const w = h.ctx.world;
+    const s = addPerson(w, 0, 0, { subject: true });
+    const lamp = addObject(w, 'lamp', 10, 0);
+    let person = -1;
+    h.run(6, (hh) => {
+      if (person < 0 && hh.ctx.time >= 3) person = addPerson(w, 2, 0, { yaw: Math.PI }, hh.ctx.time);
+    });
+    return { h, s, lamp, person, g: gazeEvents(h.events) };
+  }
+
+  it('the gaze at the far lamp is cut (endCause interrupted) and the newcomer looked at (reason interrupted)', () => {
+    const { h, lamp, person, g } = scenario({});
+    const w = h.ctx.world;
+    expect(g[0]!.type).toBe('gaze-start');
+    expect(g[0]!.gaze.targetId).toBe(w.uid[lamp]);
+    const end = g.find((e) => e.type === 'gaze-end')!;
+    expect(end.gaze.endCause).toBe('interrupted');
+    expect(end.gaze.end).toBeGreaterThanOrEqual(3);
+    expect(end.gaze.end).toBeLessThanOrEqual(4.05);
+    const next = g[g.indexOf(end) + 1]!;
+    expect(next.type).toBe('gaze-start');
+    expect(next.gaze.reason).toBe('interrupted');
+    expect(next.gaze.targetId).toBe(w.uid[person]);
+    expect(next.gaze.start).toBe(end.gaze.end);
+  });
+
+  it('with watchfulness disabled the gaze runs its full 20 s', () => {
+    const { g } = scenario({ watchfulness: { enabled: false } });
+    expect(g.filter((e) => e.type === 'gaze-end')).toEqual([]);
+  });
+});

@@ -17,6 +17,8 @@ export class CameraRig {
   readonly camera: PerspectiveCamera;
   readonly controls: OrbitControls;
   mode: CameraMode = 'orbit';
+  /** Height of seated people (see PeopleView.seatedHeightM). */
+  seatedHeightM = -1;
   private readonly eye: MutablePoint3 = { x: 0, y: 0, z: 0 };
   private readonly tmp = new Vector3();
   private readonly lastTarget = new Vector3();
@@ -32,10 +34,13 @@ export class CameraRig {
     this.controls.screenSpacePanning = false;
   }
 
-  /** Frames a sim ground point (x, y) from the side of -y (the road side), `distM` away. */
-  frame(x: number, y: number, distM: number): void {
+  /**
+   * Frames the sim ground point (x, y) from the camera point (cx, cy) at height `h` (metres):
+   * the scenes put the camera over the road looking along the street, so facades never block it.
+   */
+  frame(x: number, y: number, cx: number, cy: number, h: number): void {
     this.controls.target.set(x, 0.8, -y);
-    this.camera.position.set(x - distM * 0.05, distM * 0.62, -y + distM * 0.78);
+    this.camera.position.set(cx, h, -cy);
     this.camera.lookAt(this.controls.target);
     this.controls.update();
     this.lastTarget.copy(this.controls.target);
@@ -57,7 +62,7 @@ export class CameraRig {
         this.inFirstPerson = true;
         this.controls.enabled = false;
       }
-      eyeCentre(world, slot, this.eye);
+      eyeCentre(world, slot, this.seatedHeightM, this.eye);
       const yaw = world.headWorldYaw(slot);
       const pitch = world.headPitch[slot]!;
       // Slightly in front of the eyes so the camera is outside the head.

@@ -24,6 +24,8 @@ export class GazeLinesView {
   private readonly eye: MutablePoint3 = { x: 0, y: 0, z: 0 };
   /** `all`: every subject; `selected`: the selected person only; `off`: none. */
   mode: 'off' | 'selected' | 'all' = 'all';
+  /** Height of seated people (see PeopleView.seatedHeightM). */
+  seatedHeightM = -1;
   /** Lines drawn in the last update. */
   drawn = 0;
 
@@ -61,7 +63,7 @@ export class GazeLinesView {
       if ((f & need) !== need) continue;
       if (this.mode === 'all' && (f & Flag.subject) === 0) continue;
       if (world.gazeMode[i] === GazeMode.none) continue;
-      eyeCentre(world, i, this.eye);
+      eyeCentre(world, i, this.seatedHeightM, this.eye);
       const o = n * 6;
       P[o] = this.eye.x;
       P[o + 1] = this.eye.y;

@@ -8,7 +8,8 @@ import {
   EYE_FWD,
   EYE_HALF_SPACING,
   EYE_UP,
-  FIGURE_HEIGHT_M,
+  type FigureFit,
+  fitFigure,
   HIP_H,
   NECK_H,
   eyeGeometry,
@@ -16,6 +17,7 @@ import {
   headGeometry,
   lidGeometry,
   maleLegsGeometry,
+  seatedLegsGeometry,
   torsoGeometry,
 } from './person-figure-geometry';
 
@@ -23,6 +25,9 @@ const SKIN = Palette.skin.map(linearRgb);
 const FEMALE = linearRgb(Palette.female);
 const MALE = linearRgb(Palette.male);
 const NEUTRAL = linearRgb(Palette.unknownGender);
+const FEMALE_LEGS = linearRgb(Palette.femaleLegs);
+const MALE_LEGS = linearRgb(Palette.maleLegs);
+
 
 /**
  * Every person of the world drawn as a stylised figure with one InstancedMesh per part
@@ -35,6 +40,13 @@ export class PeopleView {
   readonly group = new Group();
   private readonly legsF: InstancedPool;
   private readonly legsM: InstancedPool;
+  private readonly legsSeated: InstancedPool;
+  /**
+   * Height (m) the crowd gives seated people (scene pedestrians.body.seatedHeightM): a person of
+   * this height is drawn sitting, hips at the seat, instead of as a small standing figure.
+   */
+  seatedHeightM = -1;
+  private readonly fit: FigureFit = { scale: 1, dh: 0, seated: false };
   private readonly torso: InstancedPool;
   private readonly headF: InstancedPool;
   private readonly headM: InstancedPool;
@@ -51,6 +63,7 @@ export class PeopleView {
     const g = this.group;
     this.legsF = new InstancedPool('legs-female', femaleLegsGeometry(), lambertVC, g);
     this.legsM = new InstancedPool('legs-male', maleLegsGeometry(), lambertVC, g);
+    this.legsSeated = new InstancedPool('legs-seated', seatedLegsGeometry(), lambertVC, g, { color: true });
     this.torso = new InstancedPool('torso', torsoGeometry(), lambertVC, g, { color: true });
     this.headF = new InstancedPool('head-female', headGeometry(true), lambertVC, g, { color: true });
     this.headM = new InstancedPool('head-male', headGeometry(false), lambertVC, g, { color: true });
@@ -63,7 +76,7 @@ export class PeopleView {
       new MeshBasicMaterial({ color: Palette.subjectMarker, transparent: true, opacity: 0.85, depthWrite: false, toneMapped: false }),
       g,
     );
-    this.pools = [this.legsF, this.legsM, this.torso, this.headF, this.headM, this.eyes, this.lids, this.markers];
+    this.pools = [this.legsF, this.legsM, this.legsSeated, this.torso, this.headF, this.headM, this.eyes, this.lids, this.markers];
   }
 
   /** Writes every person's parts from the world. */
@@ -72,6 +85,9 @@ export class PeopleView {
     for (const p of this.pools) p.ensure(n * (p === this.eyes || p === this.lids ? 2 : 1));
     const legsF = this.legsF.matrices;
     const legsM = this.legsM.matrices;
+    const legsS = this.legsSeated.matrices;
+    const legsSC = this.legsSeated.colors;
+    let nS = 0;
     const torso = this.torso.matrices;
     const torsoC = this.torso.colors;
     const headF = this.headF.matrices;
@@ -84,6 +100,8 @@ export class PeopleView {
     const markers = this.markers.matrices;
     let nF = 0;
     let nM = 0;
+    let nLF = 0;
+    let nLM = 0;
     let nT = 0;
     let nE = 0;
     let nMk = 0;
@@ -93,7 +111,10 @@ export class PeopleView {
     for (let i = 0; i < n; i++) {
       const f = flags[i]!;
       if ((f & needed) !== needed) continue;
-      const s = height[i]! / FIGURE_HEIGHT_M;
+      const fit = fitFigure(height[i]!, this.seatedHeightM, this.fit);
+      const seated = fit.seated;
+      const s = fit.scale;
+      const dh = fit.dh;
       const x = posX[i]!;
       const z = -posY[i]!;
       const female = gender[i] === Gender.female;
@@ -101,19 +122,33 @@ export class PeopleView {
       const ty = by + torsoYaw[i]!;
       const hy = ty + headYaw[i]!;
       const hp = headPitch[i]!;
-      if (female) writeYawPitchMatrix(legsF, nF++ * 16, x, 0, z, by, 0, s, s, s);
-      else writeYawPitchMatrix(legsM, nM++ * 16, x, 0, z, by, 0, s, s, s);
-      writeYawPitchMatrix(torso, nT * 16, x, HIP_H * s, z, ty, 0, s, s, female ? s * 0.88 : s);
+      // Heads are counted per gender (nF, nM); legs go to the seated pool or the standing one.
+      if (seated) {
+        writeYawPitchMatrix(legsS, nS * 16, x, 0, z, by, 0, s, s, s);
+        const lc = female ? FEMALE_LEGS : MALE_LEGS;
+        legsSC[nS * 3] = lc[0];
+        legsSC[nS * 3 + 1] = lc[1];
+        legsSC[nS * 3 + 2] = lc[2];
+        nS++;
+      }
+      const hi = female ? nF : nM;
+      if (female) {
+        if (!seated) writeYawPitchMatrix(legsF, nLF++ * 16, x, 0, z, by, 0, s, s, s);
+        nF++;
+      } else {
+        if (!seated) writeYawPitchMatrix(legsM, nLM++ * 16, x, 0, z, by, 0, s, s, s);
+        nM++;
+      }
+      writeYawPitchMatrix(torso, nT * 16, x, HIP_H * s + dh, z, ty, 0, s, s, female ? s * 0.88 : s);
       const tc = female ? FEMALE : gender[i] === Gender.male ? MALE : NEUTRAL;
       torsoC[nT * 3] = tc[0];
       torsoC[nT * 3 + 1] = tc[1];
       torsoC[nT * 3 + 2] = tc[2];
       nT++;
-      const neckH = NECK_H * s;
+      const neckH = NECK_H * s + dh;
       const skin = SKIN[uid[i]! % SKIN.length]!;
       const hm = female ? headF : headM;
       const hc = female ? headFC : headMC;
-      const hi = female ? nF - 1 : nM - 1;
       writeYawPitchMatrix(hm, hi * 16, x, neckH, z, hy, hp, s, s, s);
       hc[hi * 3] = skin[0];
       hc[hi * 3 + 1] = skin[1];
@@ -143,9 +178,10 @@ export class PeopleView {
       }
       if (f & Flag.subject) writeYawPitchMatrix(markers, nMk++ * 16, x, 0.015, z, 0, 0, s, 1, s);
     }
-    this.legsF.commit(nF);
+    this.legsF.commit(nLF);
     this.headF.commit(nF);
-    this.legsM.commit(nM);
+    this.legsM.commit(nLM);
+    this.legsSeated.commit(nS);
     this.headM.commit(nM);
     this.torso.commit(nT);
     this.eyes.commit(nE);

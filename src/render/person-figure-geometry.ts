@@ -39,6 +39,21 @@ export function maleLegsGeometry(): BufferGeometry {
   ]);
 }
 
+/** Height of the seat for seated people (hips), metres. */
+export const SEAT_H = 0.45;
+
+/** Seated legs (either gender; white so the instance colour paints them): thighs forward, shins down. */
+export function seatedLegsGeometry(): BufferGeometry {
+  return merge([
+    box(0.46, 0.14, 0.15, 0xffffff, 0.2, SEAT_H + 0.02, 0.09),
+    box(0.46, 0.14, 0.15, 0xffffff, 0.2, SEAT_H + 0.02, -0.09),
+    box(0.12, SEAT_H, 0.12, 0xffffff, 0.4, SEAT_H / 2, 0.09),
+    box(0.12, SEAT_H, 0.12, 0xffffff, 0.4, SEAT_H / 2, -0.09),
+    box(0.22, 0.06, 0.11, 0x2b2f35, 0.46, 0.03, 0.09),
+    box(0.22, 0.06, 0.11, 0x2b2f35, 0.46, 0.03, -0.09),
+  ]);
+}
+
 /** Torso with arms, from the hips (y = 0) up to the shoulders; white so the instance colour shows. */
 export function torsoGeometry(): BufferGeometry {
   return merge([
@@ -76,4 +91,25 @@ export function eyeGeometry(): BufferGeometry {
  */
 export function lidGeometry(): BufferGeometry {
   return box(0.014, 0.066, 0.068, 0xffffff, 0.026, 0, 0);
+}
+
+/** Figure height (top of the head) of a seated person drawn at scale 1, metres. */
+export const SEATED_FIGURE_H = FIGURE_HEIGHT_M - (HIP_H - SEAT_H);
+
+/** How a figure is fitted to a person: uniform scale, vertical shift of the upper body (m), seated or not. */
+export interface FigureFit {
+  scale: number;
+  dh: number;
+  seated: boolean;
+}
+
+/**
+ * Fits the figure to a person's height: a person exactly `seatedHeightM` tall (the crowd's
+ * seated height) is drawn sitting, hips at the seat; anyone else standing, scaled to height.
+ */
+export function fitFigure(heightM: number, seatedHeightM: number, out: FigureFit): FigureFit {
+  out.seated = Math.abs(heightM - seatedHeightM) < 0.005;
+  out.scale = heightM / (out.seated ? SEATED_FIGURE_H : FIGURE_HEIGHT_M);
+  out.dh = out.seated ? -(HIP_H - SEAT_H) * out.scale : 0;
+  return out;
 }

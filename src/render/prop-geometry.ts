@@ -28,14 +28,18 @@ export function shopGeometry(): BufferGeometry {
   ]);
 }
 
-/** A bus shelter: roof, back glass wall, side glass, four posts. Unit box, open at the front (+X). */
+/**
+ * A bus shelter: roof, back glass wall along its length, glass ends and four posts. Unit box;
+ * the open side is local +Z, which is the entity's right (sim -y when the yaw is 0: the road
+ * side of the built-in bus stop), the back wall on its left.
+ */
 export function shelterGeometry(): BufferGeometry {
   const post = 0.03;
   return merge([
     box(1.04, 0.04, 1.04, Palette.shelter, 0, 0.98, 0),
-    box(0.06, 0.86, 0.98, Palette.shelterGlass, -0.47, 0.52, 0),
-    box(0.7, 0.86, 0.02, Palette.shelterGlass, -0.1, 0.52, 0.49),
-    box(0.7, 0.86, 0.02, Palette.shelterGlass, -0.1, 0.52, -0.49),
+    box(0.98, 0.86, 0.04, Palette.shelterGlass, 0, 0.52, -0.47),
+    box(0.02, 0.86, 0.7, Palette.shelterGlass, 0.49, 0.52, -0.1),
+    box(0.02, 0.86, 0.7, Palette.shelterGlass, -0.49, 0.52, -0.1),
     box(post, 1, post, Palette.shelter, -0.48, 0.5, 0.48),
     box(post, 1, post, Palette.shelter, -0.48, 0.5, -0.48),
     box(post, 1, post, Palette.shelter, 0.48, 0.5, 0.48),
@@ -43,13 +47,13 @@ export function shelterGeometry(): BufferGeometry {
   ]);
 }
 
-/** A bench: seat, backrest behind (-X) and legs. Unit box. */
+/** A bench: seat, a backrest on its left (local -Z, like the shelter's back wall) and legs. Unit box. */
 export function benchGeometry(): BufferGeometry {
   return merge([
-    box(1, 0.12, 1, Palette.bench, 0, 0.5, 0),
-    box(0.14, 0.45, 1, Palette.bench, -0.43, 0.9, 0),
-    box(0.8, 0.45, 0.06, 0x4a4f55, 0, 0.22, 0.42),
-    box(0.8, 0.45, 0.06, 0x4a4f55, 0, 0.22, -0.42),
+    box(1, 0.12, 1, Palette.bench, 0, 0.94, 0),
+    box(1, 0.9, 0.14, Palette.bench, 0, 1.45, -0.43),
+    box(0.06, 0.9, 0.8, 0x4a4f55, 0.42, 0.45, 0),
+    box(0.06, 0.9, 0.8, 0x4a4f55, -0.42, 0.45, 0),
   ]);
 }
 
@@ -67,12 +71,13 @@ export function binGeometry(): BufferGeometry {
   return merge([cylinder(0.45, 0.4, 0.95, Palette.bin, 0, 0, 0, 12), cylinder(0.5, 0.5, 0.05, 0x3d4a40, 0, 0.95, 0, 12)]);
 }
 
-/** A street lamp in metres for unit height: pole, arm and a glowing head. */
+/** A street lamp in metres for unit height: pole and a lantern on top (symmetric, so any yaw reads). */
 export function lampGeometry(): BufferGeometry {
   return merge([
-    cylinder(0.018, 0.028, 1, Palette.lamp, 0, 0, 0, 8),
-    box(0.28, 0.02, 0.03, Palette.lamp, 0.13, 0.985, 0),
-    box(0.16, 0.035, 0.1, Palette.lampLight, 0.26, 0.965, 0),
+    cylinder(0.02, 0.03, 0.94, Palette.lamp, 0, 0, 0, 8),
+    cylinder(0.05, 0.03, 0.02, Palette.lamp, 0, 0.92, 0, 8),
+    cylinder(0.06, 0.045, 0.05, Palette.lampLight, 0, 0.94, 0, 8),
+    cylinder(0.015, 0.07, 0.015, Palette.lamp, 0, 0.99, 0, 8),
   ]);
 }
 

@@ -89,15 +89,25 @@ export class SceneView {
     };
   }
 
-  /** Rebuilds the static ground for a (new) scene and its tiles, and frames the camera on it. */
+  /**
+   * Rebuilds the static ground for a (new) scene and its tiles, and frames the camera on `focus`
+   * (sim metres) from above the middle of the road, looking along the street.
+   */
   setScene(scene: SceneDefinition, tiles: TileOrigins, focus: { x: number; y: number }): void {
     if (this.layout) {
       this.scene.remove(this.layout.object);
       this.layout.dispose();
     }
     this.layout = new LayoutView(scene, tiles);
+    const seated = (scene as { pedestrians?: { body?: { seatedHeightM?: number } } }).pedestrians?.body?.seatedHeightM ?? -1;
+    this.people.seatedHeightM = seated;
+    this.gazeLines.seatedHeightM = seated;
+    this.rig.seatedHeightM = seated;
     this.scene.add(this.layout.object);
-    this.rig.frame(focus.x, focus.y, scene.situation === 'waiting' ? 30 : 34);
+    const road = scene.layout.road;
+    const roadMid = (road.yMin + road.yMax) / 2;
+    if (scene.situation === 'waiting') this.rig.frame(focus.x, focus.y, focus.x + 9, road.yMin - 2.5, 11);
+    else this.rig.frame(focus.x, focus.y, focus.x + 24, roadMid, 8);
   }
 
   resize(width: number, height: number): void {
@@ -105,9 +115,17 @@ export class SceneView {
     this.rig.resize(width / Math.max(1, height));
   }
 
-  /** Updates every layer from the world and draws one frame. */
-  render(frame: FrameInput): void {
+  /**
+   * Updates every layer from the world and draws one frame. With `updateLayers` false only the
+   * camera moves and the layers keep what they showed (the last good state after a crash).
+   */
+  render(frame: FrameInput, updateLayers = true): void {
     const w = frame.world;
+    if (!updateLayers) {
+      this.rig.update(w, -1);
+      this.draw();
+      return;
+    }
     const f = this.frameData;
     f.world = w;
     f.config = frame.config;
@@ -121,6 +139,10 @@ export class SceneView {
     for (const name of OVERLAY_NAMES) this.overlays[name].update(f);
     this.selection.update(w, frame.selectedSlot);
     this.rig.update(w, frame.selectedSlot);
+    this.draw();
+  }
+
+  private draw(): void {
     this.renderer.render(this.scene, this.rig.camera);
     const info = this.renderer.info.render;
     this.stats.drawCalls = info.calls;

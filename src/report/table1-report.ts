@@ -13,6 +13,8 @@ export interface Table1Cell {
   /** lookedS / exposureS, or null without exposure. */
   share: number | null;
   gazes: number;
+  /** Gazes with a full duration (not censored), over which meanDurationS is taken. */
+  durationsCounted: number;
   /** Mean duration of the full-duration gazes of this cell, or null. */
   meanDurationS: number | null;
   paperExposureS: number;
@@ -88,7 +90,7 @@ export function computeTable1(trace: Trace, minExposureS = 30): Table1Result {
       const share = ex > 0 ? lk / ex : null;
       const mean = (durN.get(k) ?? 0) > 0 ? durSum.get(k)! / durN.get(k)! : null;
       cells.push({
-        zone, type, exposureS: ex, lookedS: lk, share, gazes: n.get(k) ?? 0, meanDurationS: mean,
+        zone, type, exposureS: ex, lookedS: lk, share, gazes: n.get(k) ?? 0, durationsCounted: durN.get(k) ?? 0, meanDurationS: mean,
         paperExposureS: p.exposureS, paperLookedS: p.lookedS, paperShare: p.share, paperAvgS: p.avgDurationS,
         shareDiff: share === null ? null : share - p.share,
         meanDurationRelDiff: mean !== null && p.avgDurationS !== null ? (mean - p.avgDurationS) / p.avgDurationS : null,

@@ -85,6 +85,11 @@ export class PanelModel {
     return RESTART_PATHS.filter((p) => JSON.stringify(getAt(running, p)) !== JSON.stringify(getAt(this.cfg, p)));
   }
 
+  /** Takes over the running configuration without applying anything (after a restart from elsewhere). */
+  adopt(cfg: SimConfig): void {
+    this.cfg = cloneJson(cfg);
+  }
+
   /** Restarts the simulation with the panel's configuration. */
   restart(): void {
     this.host.restart(this.config);

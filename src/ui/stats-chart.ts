@@ -22,7 +22,7 @@ export class StatsChart {
     this.canvas = h('canvas', { className: 'stats-canvas', attrs: { width: '320', height: '160', role: 'img', 'aria-label': 'share of gaze time per target type, simulation and paper' } });
     this.caption = h('div', { className: 'stats-caption' });
     this.table = h('table', { className: 'stats-table visually-hidden' });
-    const legend = h('div', { className: 'stats-legend' }, [h('span', { className: 'swatch sim', text: 'simulation' }), ' ', h('span', { className: 'swatch paper', text: 'paper' })]);
+    const legend = h('div', { className: 'stats-legend' }, [h('span', { className: 'legend-key legend-sim', text: 'simulation' }), ' ', h('span', { className: 'legend-key legend-paper', text: 'paper' })]);
     this.element = h('div', { className: 'stats-chart', id: 'stats-chart' }, [this.caption, this.canvas, legend, this.table]);
   }
 

@@ -25,7 +25,7 @@ const seen = { gazes: 0, chosen: 0, runs: 0 };
 const MINUTE_S = 60;
 
 /** Runs `cfg` for `seconds` and returns every problem found (empty = the property holds). */
-function runChecked(cfg: SimConfig, seconds: number, checkModel: boolean): string[] {
+function runChecked(cfg: SimConfig, seconds: number, checkModel: boolean, scope: 'world' | 'all' = 'world'): string[] {
   const problems: string[] = [];
   let sim: Simulation;
   try {
@@ -50,10 +50,10 @@ function runChecked(cfg: SimConfig, seconds: number, checkModel: boolean): strin
   try {
     for (let i = 1; i <= steps && problems.length === 0; i++) {
       sim.step();
-      if (i % cfg.stepHz === 0) assertSimFinite(sim);
+      if (i % cfg.stepHz === 0) assertSimFinite(sim, scope);
     }
     sim.finish();
-    assertSimFinite(sim);
+    assertSimFinite(sim, scope);
   } catch (e) {
     problems.push(`at t=${sim.time} s: ${e instanceof Error ? (e.stack ?? e.message).split('\n').slice(0, 6).join('\n') : String(e)}`);
   }
@@ -88,7 +88,7 @@ describe('every configuration the schema accepts', () => {
     );
   });
 
-  it('runs a simulated minute on the street and at the bus stop: finite state, durations in bounds, targets perceivable', () => {
+  it('runs a simulated minute on the street and at the bus stop: finite world, durations in bounds, targets perceivable', () => {
     assertShort(
       fc.property(configArbitrary({ scenes: SCENES, fixed: { behaviour: 'model' } }), (c) => {
         const problems = runChecked(c, MINUTE_S, true);
@@ -99,6 +99,16 @@ describe('every configuration the schema accepts', () => {
     // Not vacuous: the runs produced gazes, many of them at chosen targets.
     expect(seen.gazes).toBeGreaterThan(100);
     expect(seen.chosen).toBeGreaterThan(20);
+  });
+
+  it('holds no NaN or Infinity anywhere, not even as a sentinel inside a system\'s private arrays', () => {
+    assertShort(
+      fc.property(configArbitrary({ scenes: SCENES, fixed: { behaviour: 'model' } }), (c) => {
+        const problems = runChecked(c, 10, false, 'all');
+        if (problems.length > 0) throw new Error(`${describeCfg(c)}\n${problems.slice(0, 8).join('\n')}`);
+      }),
+      { numRuns: 3 },
+    );
   });
 
   it('runs a simulated minute with the baselines (no gaze, random gaze) without NaN or Infinity', () => {

@@ -181,7 +181,12 @@ export function systemsOf(sim: Simulation): Record<string, unknown> {
   return { crowd: sim.crowd, gaze: sim.gaze, realisation: sim.realisation, index: sim.ctx.index, time: sim.ctx.time };
 }
 
-/** assertFiniteState over the world and every system of `sim`. */
-export function assertSimFinite(sim: Simulation): void {
-  assertFiniteState(sim.world, systemsOf(sim), `at t=${sim.time} s (step ${sim.stepIndex})`);
+/**
+ * assertFiniteState over the world (scope 'world') or over the world and every system's private
+ * state, spatial index included (scope 'all', the issue's "anywhere in the state"). The property
+ * runs use 'world' so that they go on to check durations and perception; the strict 'all' form is
+ * its own test, which names any NaN or Infinity a system keeps (for example as a sentinel).
+ */
+export function assertSimFinite(sim: Simulation, scope: 'world' | 'all' = 'all'): void {
+  assertFiniteState(sim.world, scope === 'all' ? systemsOf(sim) : { time: sim.ctx.time }, `at t=${sim.time} s (step ${sim.stepIndex})`);
 }

@@ -2,8 +2,9 @@
  * Soak runner (issue 9), run by tests/reliability/soak.test.ts in a child process with
  * `node --expose-gc --import tsx`: one simulated hour of a crowd of about 1,000 people, headless,
  * the trace streamed as NDJSON (src/trace TraceRecorder with a sink) to a file through small
- * synchronous writes, memory sampled after a full GC every 5 simulated minutes, the whole state
- * scanned for NaN/Infinity every simulated minute. Prints one JSON report on stdout.
+ * synchronous writes, memory sampled after a full GC every 5 simulated minutes, the world's
+ * arrays scanned for NaN/Infinity every simulated minute (systems' private state: see the strict
+ * test in config-properties.test.ts). Prints one JSON report on stdout.
  *
  * Usage: node --expose-gc --import tsx tests/reliability/soak-run.ts '<json options>'
  * Options: { out, seconds, stepHz, scene, scale, subjects, sampleHz, grid }.
@@ -119,7 +120,7 @@ try {
     sim.step();
     rec.sample();
     if (i % perMinute === 0) {
-      assertSimFinite(sim);
+      assertSimFinite(sim, 'world');
       const c = counts();
       minute.push({ simS: sim.time, people: c.people, subjects: c.subjects });
     }
@@ -127,7 +128,7 @@ try {
   }
   sim.finish();
   rec.end();
-  assertSimFinite(sim);
+  assertSimFinite(sim, 'world');
 } catch (e) {
   error = e instanceof Error ? (e.stack ?? e.message) : String(e);
 }

@@ -305,14 +305,14 @@ export class IdleGazeSystem implements SimSystem {
     }
     if (this.behaviour === 'model') {
       if (this.open[s] === 1) this.watchTick(ctx, s);
-      if (this.open[s] === 0) this.decideModel(ctx, s, false);
+      if (this.open[s] === 0) this.decideModel(ctx, s);
     } else if (this.behaviour === 'random') {
       if (this.open[s] === 1 && ctx.world.gazeMode[s] === GazeMode.entity && set.indexOf(this.tgtSlot[s]!, this.tgtUid[s]!) < 0) {
         this.endGaze(ctx, s, 'lost', ctx.time);
       }
       if (this.open[s] === 0) this.decideRandom(ctx, s);
     }
-    this.storePotentials(s);
+    this.storePerceived(s);
   }
 
   /** During a gaze: the target is lost if no longer perceived; a newcomer may interrupt (watchfulness). */
@@ -336,34 +336,43 @@ export class IdleGazeSystem implements SimSystem {
     if (k < 0) return;
     if (!interrupts(this.rngs[s]!, ctx.time - w.gazeStart[s]!, this.watch)) return;
     this.endGaze(ctx, s, 'interrupted', ctx.time);
-    this.decideModel(ctx, s, true, k);
+    this.decideModel(ctx, s, k);
   }
 
-  private storePotentials(s: number): void {
+  /** Keeps this tick's perceived entities as (slot, uid) pairs, ascending slot, for the next tick's watchfulness. */
+  private storePerceived(s: number): void {
     const set = this.set;
     let buf = this.prev[s]!;
-    if (buf.length < 2 * set.potentialCount) {
-      buf = new Int32Array(Math.max(2 * set.potentialCount, 2 * buf.length));
+    if (buf.length < 2 * set.count) {
+      buf = new Int32Array(Math.max(2 * set.count, 2 * buf.length));
       this.prev[s] = buf;
     }
-    let n = 0;
     for (let i = 0; i < set.count; i++) {
-      if (set.potential[i] !== 1) continue;
-      buf[2 * n] = set.slot[i]!;
-      buf[2 * n + 1] = set.uid[i]!;
-      n++;
+      buf[2 * i] = set.slot[i]!;
+      buf[2 * i + 1] = set.uid[i]!;
     }
-    this.prevCount[s] = n;
+    this.prevCount[s] = set.count;
   }
 
-  /** The paper's decision step, or (interrupt >= 0) the look at the newcomer that interrupted the last gaze. */
-  private decideModel(ctx: SimContext, s: number, interrupted: boolean, interrupt = -1): void {
+  /**
+   * The paper's decision step; with `interrupt` >= 0, the look at the newcomer that interrupted the
+   * last gaze instead of a choice (its look probability still applies, so that, for example, people
+   * in the intimate zone stay avoided; a declined look averts to a fallback direction).
+   */
+  private decideModel(ctx: SimContext, s: number, interrupt = -1): void {
     const set = this.set;
     const rng = this.rngs[s]!;
     const prof = this.profiles[this.profile[s]!]!;
-    if (interrupted) {
-      this.log.push(s, ctx.time, set.uid[interrupt]!, set.type[interrupt]!, 0, 1, false, true, GazeMode.entity, set.potentialCount);
-      this.startEntityGaze(ctx, s, interrupt, 'interrupted', null, null, prof);
+    if (interrupt >= 0) {
+      const lookP = lookProbability(set, interrupt, this.table, prof);
+      if (rng.next() < lookP) {
+        this.log.push(s, ctx.time, set.uid[interrupt]!, set.type[interrupt]!, 0, lookP, false, true, GazeMode.entity, set.potentialCount);
+        this.startEntityGaze(ctx, s, interrupt, 'interrupted', null, lookP, prof);
+        return;
+      }
+      const mode = chooseFallback(rng, this.fallback, true);
+      this.log.push(s, ctx.time, set.uid[interrupt]!, set.type[interrupt]!, 0, lookP, true, true, mode, set.potentialCount);
+      this.startFallback(ctx, s, mode, prof);
       return;
     }
     const c = chooseTarget(set, this.table, prof, rng, this.choice);
@@ -375,8 +384,13 @@ export class IdleGazeSystem implements SimSystem {
     const mode = chooseFallback(rng, this.fallback, c.index >= 0);
     if (c.index >= 0) this.log.push(s, ctx.time, set.uid[c.index]!, set.type[c.index]!, c.choiceP, c.lookP, true, false, mode, set.potentialCount);
     else this.log.push(s, ctx.time, 0, NO_TYPE, 0, 0, false, false, mode, set.potentialCount);
+    this.startFallback(ctx, s, mode, prof);
+  }
+
+  /** A fallback gaze in direction `mode` with a duration drawn from its range. */
+  private startFallback(ctx: SimContext, s: number, mode: number, prof: ChoiceProfile): void {
     const r = fallbackDurations(this.fallback, mode);
-    const dur = drawDuration(rng, r.minS, r.maxS, r.avgS, this.distribution, prof.durationSkew, this.skewed);
+    const dur = drawDuration(this.rngs[s]!, r.minS, r.maxS, r.avgS, this.distribution, prof.durationSkew, this.skewed);
     this.startDirectionGaze(ctx, s, mode, dur, 'fallback');
   }
 

@@ -1,9 +1,163 @@
+import { DEG } from '../math/det-math';
 import type { SimContext, SimSystem } from '../sim-context';
+import { Kind } from '../world/entity-kind';
+import { Flag } from '../world/world';
+import { applyFacingGaze } from './ambient-gaze';
+import { BusState } from './bus-schedule';
+import { followOwners } from './carried-objects';
+import { CrowdAgents, PathEnd, Posture, Role } from './crowd-agents';
+import { CrowdLayout } from './crowd-layout';
+import { PedestrianSteering, turnToward, WalkResult } from './pedestrian-steering';
+import { CrowdSpawner } from './spawner';
+import { VehicleTraffic } from './vehicle-traffic';
 
-/** PLACEHOLDER (issue #3 owns this file): spawns the scene's entities and moves the crowd. */
+/**
+ * Builds the scene's entities and moves the crowd each step: static objects, waiting people at
+ * their spots (some with a phone or bag), passers-by on the sidewalk routes, walking subjects on
+ * the studied stretch, cars in their lanes and buses that stop, open their doors and leave.
+ *
+ * Counts: subjects = config.crowd.subjects ?? scene.defaultSubjects; every other count and rate is
+ * the scene's times config.crowd.scale. When one copy of the layout has too little room, the
+ * layout is tiled (parallel copies, see src/sim/scene/scene-tiling.ts); `layout.plan` tells how.
+ *
+ * Order within a step: walkers and waiters in ascending slot order (steering, arrival, boarding),
+ * then vehicles, then boarding/alighting at open buses, then spawns to keep the counts, then carried
+ * objects follow their owners, then the non-subjects' facing gaze. Per-step work is linear in the
+ * number of entities (neighbours through ctx.index) and allocates nothing in steady state.
+ *
+ * For the renderer: `posture(slot)` (stand, sit, walk), `doorOpen(slot)` (0 closed .. 1 open for
+ * buses), `layout.originX/originY` (tile origins; each tile draws the scene's layout).
+ */
 export class CrowdSystem implements SimSystem {
-  constructor(_ctx: SimContext) {}
+  readonly layout: CrowdLayout;
+  readonly agents = new CrowdAgents();
+  readonly traffic: VehicleTraffic;
+  readonly spawner: CrowdSpawner;
+  readonly steering: PedestrianSteering;
+  private readonly crossingBusy: Uint8Array;
+  private readonly openBus: Int32Array;
+  private ctxRef: SimContext;
+  private readonly removeVehicle = (slot: number): void => this.spawner.despawn(this.ctxRef, this.agents, slot);
+
+  constructor(ctx: SimContext) {
+    this.ctxRef = ctx;
+    const scene = ctx.scene, cfg = ctx.config;
+    const subjects = cfg.crowd.subjects ?? scene.defaultSubjects;
+    this.layout = new CrowdLayout(scene, cfg.crowd.scale, subjects);
+    this.traffic = new VehicleTraffic(scene, this.layout, ctx.rng.stream('crowd:traffic'), ctx.dt);
+    this.spawner = new CrowdSpawner(scene, this.layout, ctx.rng, cfg.profiles.femaleShare);
+    this.steering = new PedestrianSteering(scene, this.layout);
+    this.crossingBusy = new Uint8Array(Math.max(1, this.layout.plan.tiles * this.layout.crossXMin.length));
+    this.openBus = new Int32Array(this.layout.plan.tiles).fill(-1);
+    this.agents.grow(ctx.world.capacity);
+  }
+
   /** Creates the scene's static objects and initial crowd at time 0. */
-  init(_ctx: SimContext): void {}
-  update(_ctx: SimContext): void {}
+  init(ctx: SimContext): void {
+    this.ctxRef = ctx;
+    const w = ctx.world, L = this.layout, scene = ctx.scene, plan = L.plan, sp = this.spawner;
+    for (let t = 0; t < plan.tiles; t++) {
+      const ox = L.originX[t]!, oy = L.originY[t]!;
+      for (const o of scene.layout.objects) {
+        let flags = 0;
+        if (o.flags.includes('farSide') || L.inFarSide(o.x, o.y)) flags |= Flag.farSide;
+        if (o.flags.includes('unperceivable')) flags |= Flag.unperceivable;
+        w.add({
+          kind: Kind[o.kind], x: o.x + ox, y: o.y + oy, yaw: o.yawDeg * DEG,
+          radius: o.round ? o.lengthM / 2 : Math.max(o.lengthM, o.widthM) / 2,
+          halfLength: o.round ? 0 : o.lengthM / 2, halfWidth: o.round ? 0 : o.widthM / 2,
+          height: o.heightM, lookH: o.lookHM ?? o.heightM / 2, flags,
+        }, 0);
+      }
+    }
+    this.agents.grow(w.capacity);
+    const waiting = scene.situation === 'waiting';
+    for (let t = 0; t < plan.tiles; t++) {
+      if (waiting) {
+        for (let k = 0; k < plan.subjectsPerTile[t]!; k++) {
+          const s = sp.freeSpot(t, true);
+          if (s < 0) break;
+          sp.spawnWaiter(ctx, this.agents, t, s, true, true);
+        }
+        for (let k = 0; k < plan.othersPerTile[t]!; k++) {
+          const s = sp.freeSpot(t, false);
+          if (s < 0) break;
+          sp.spawnWaiter(ctx, this.agents, t, s, false, true);
+        }
+      } else {
+        // Subjects spread over the stretch (a few tries each if the place is taken).
+        for (let k = 0; k < plan.subjectsPerTile[t]!; k++) {
+          for (let tries = 0; tries < 8; tries++) if (sp.spawnWalkingSubject(ctx, this.agents, t, true)) break;
+        }
+      }
+      const F = scene.pedestrians.flows.length;
+      for (let f = 0; f < F; f++) {
+        for (let k = 0; k < plan.flowCounts[t * F + f]!; k++) {
+          for (let tries = 0; tries < 8; tries++) if (sp.spawnFlowWalker(ctx, this.agents, t, f, true)) break;
+        }
+      }
+      // Fresh spawns are checked against each other; the index is rebuilt only after init.
+    }
+    this.traffic.populate(w, this.agents);
+    followOwners(w, this.agents);
+    if (ctx.config.crowd.ambientGaze === 'facing') applyFacingGaze(w);
+  }
+
+  update(ctx: SimContext): void {
+    this.ctxRef = ctx;
+    const w = ctx.world, a = this.agents, L = this.layout, dt = ctx.dt;
+    a.grow(w.capacity);
+    this.spawner.beginStep();
+    this.crossingBusy.fill(0);
+    this.findOpenBuses(ctx);
+    const turn = ctx.scene.pedestrians.steering.turnRateDegS * DEG * dt;
+    for (let i = 0; i < w.count; i++) {
+      if ((w.flags[i]! & Flag.active) === 0 || a.uid[i] !== w.uid[i]) continue;
+      const role = a.role[i];
+      if (role === Role.walker) {
+        const r = this.steering.step(w, a, ctx.index, this.traffic, i, dt, this.crossingBusy);
+        if (r === WalkResult.arrived) {
+          if (a.pathEnd[i] === PathEnd.wait) this.spawner.settle(ctx, a, i);
+          else { this.spawner.despawn(ctx, a, i); continue; }
+        }
+        const t = a.tile[i]!;
+        const far = L.inFarSide(w.posX[i]! - L.originX[t]!, w.posY[i]! - L.originY[t]!);
+        w.flags[i] = far ? w.flags[i]! | Flag.farSide : w.flags[i]! & ~Flag.farSide;
+      } else if (role === Role.waiter) {
+        turnToward(w, i, a.restYaw[i]!, turn);
+        if (ctx.time >= a.waitUntil[i]!) this.spawner.maybeBoard(ctx, a, this.traffic, i, this.openBus);
+      }
+    }
+    this.traffic.step(w, a, ctx.time, dt, this.crossingBusy, this.removeVehicle);
+    this.spawner.serveBuses(ctx, a, this.traffic);
+    this.spawner.topUp(ctx, a);
+    followOwners(w, a);
+    if (ctx.config.crowd.ambientGaze === 'facing') applyFacingGaze(w);
+  }
+
+  /** For each tile, a bus standing at the stop with its doors open (or -1). */
+  private findOpenBuses(ctx: SimContext): void {
+    this.openBus.fill(-1);
+    const bus = ctx.scene.vehicles.buses;
+    if (!bus) return;
+    const lane = this.layout.laneIndex.get(bus.lane)!;
+    for (let t = 0; t < this.layout.plan.tiles; t++) {
+      const n = this.traffic.qLen[t * this.traffic.lanes + lane]!;
+      for (let k = 0; k < n; k++) {
+        const s = this.traffic.at(t, lane, k);
+        if (ctx.world.kind[s] === Kind.bus && this.agents.busState[s] === BusState.dwell) { this.openBus[t] = s; break; }
+      }
+    }
+  }
+
+  /** Posture of the person in `slot` (Posture.stand, sit or walk); stand for anything else. */
+  posture(slot: number): number {
+    return this.agents.uid[slot] === this.ctxRef.world.uid[slot] ? this.agents.posture[slot]! : Posture.stand;
+  }
+
+  /** Door opening of the bus in `slot`, 0 closed .. 1 open (0 for anything that is not a bus). */
+  doorOpen(slot: number): number {
+    const w = this.ctxRef.world;
+    return w.kind[slot] === Kind.bus && this.agents.uid[slot] === w.uid[slot] ? this.agents.door[slot]! : 0;
+  }
 }

@@ -8,42 +8,44 @@ export interface ObstacleParams {
 }
 
 /**
- * Obstacle avoidance for a person of radius `r` at tile point (x, y) moving at (vx, vy) m/s: adds to
- * acc[0], acc[1] a push (m/s) away from solid objects closer than the margin, and, for the point
- * the person will reach in `lookAheadS`, a push that slides along the obstacle's surface (on the
- * side the person is already moving to) so that it walks around boxes and posts instead of
- * stopping in front of them. `tmp` is scratch (2 numbers).
+ * Obstacle avoidance for a person of radius `r` at tile point (x, y) moving at (vx, vy) m/s toward
+ * the goal direction (gx, gy) (its path-following velocity): adds to acc[0], acc[1] a push (m/s)
+ * away from solid objects closer than the margin, checked at the current position and at the
+ * point the person will reach in `lookAheadS`. When the obstacle stands in the way of the goal,
+ * the push also slides along its surface on the side of the goal, so that the person walks around
+ * boxes and posts instead of stalling in front of them (the usual local minimum of pure repulsion).
+ * `tmp` is scratch (2 numbers).
  */
-export function avoidObstacles(obs: StaticObstacles, x: number, y: number, vx: number, vy: number, r: number, p: ObstacleParams, acc: Float64Array, tmp: Float64Array): void {
+export function avoidObstacles(obs: StaticObstacles, x: number, y: number, vx: number, vy: number, gx: number, gy: number, r: number, p: ObstacleParams, acc: Float64Array, tmp: Float64Array): void {
   const c = obs.cellOf(x, y);
   const end = obs.cellStart[c + 1]!;
   const fx = x + vx * p.lookAheadS, fy = y + vy * p.lookAheadS;
   for (let k = obs.cellStart[c]!; k < end; k++) {
     const o = obs.cellItems[k]!;
-    const d = obs.closest(o, x, y, tmp) - r;
-    if (d < p.marginM) {
-      let nx = x - tmp[0]!, ny = y - tmp[1]!;
-      const n = Math.sqrt(nx * nx + ny * ny);
-      if (n > 1e-9) {
-        if (d + r < 0) { nx = -nx; ny = -ny; }
-        const s = (p.gainMps * (p.marginM - Math.max(d, 0))) / p.marginM;
-        acc[0] = acc[0]! + (nx / n) * s; acc[1] = acc[1]! + (ny / n) * s;
-      }
-    }
-    const df = obs.closest(o, fx, fy, tmp) - r;
-    if (df < p.marginM) {
-      let nx = fx - tmp[0]!, ny = fy - tmp[1]!;
-      const n = Math.sqrt(nx * nx + ny * ny);
-      if (n < 1e-9) continue;
-      if (df + r < 0) { nx = -nx; ny = -ny; }
-      nx /= n; ny /= n;
-      // Tangent on the side of the current motion.
-      let tx = -ny, ty = nx;
-      if (tx * vx + ty * vy < 0) { tx = -tx; ty = -ty; }
-      const s = (p.gainMps * (p.marginM - Math.max(df, 0))) / p.marginM;
-      acc[0] = acc[0]! + (nx * 0.5 + tx) * s; acc[1] = acc[1]! + (ny * 0.5 + ty) * s;
-    }
+    pushFrom(obs, o, x, y, gx, gy, r, p, acc, tmp);
+    pushFrom(obs, o, fx, fy, gx, gy, r, p, acc, tmp);
   }
+}
+
+/** One repulsion-and-slide term of avoidObstacles for obstacle `o` seen from (x, y). */
+function pushFrom(obs: StaticObstacles, o: number, x: number, y: number, gx: number, gy: number, r: number, p: ObstacleParams, acc: Float64Array, tmp: Float64Array): void {
+  const d = obs.closest(o, x, y, tmp) - r;
+  if (d >= p.marginM) return;
+  let nx = x - tmp[0]!, ny = y - tmp[1]!;
+  const n = Math.sqrt(nx * nx + ny * ny);
+  if (n < 1e-9) return;
+  // Inside: the surface point lies outward, so the outward normal is reversed.
+  if (d + r < 0) { nx = -nx; ny = -ny; }
+  nx /= n; ny /= n;
+  const s = (p.gainMps * (p.marginM - Math.max(d, 0))) / p.marginM;
+  let ax = nx * s, ay = ny * s;
+  if (nx * gx + ny * gy < 0) {
+    // In the way: slide along the surface toward the goal's side (left if exactly head-on).
+    let tx = -ny, ty = nx;
+    if (tx * gx + ty * gy < 0) { tx = -tx; ty = -ty; }
+    ax += tx * s * 1.5; ay += ty * s * 1.5;
+  }
+  acc[0] = acc[0]! + ax; acc[1] = acc[1]! + ay;
 }
 
 /**

@@ -108,7 +108,7 @@ export class PedestrianSteering {
     index.query(world, world.posX[i]!, world.posY[i]!, this.senseR, i, this.nb);
     avoidPeople(world, i, this.nb, agents.comfort[i]!, this.avoid, acc);
     const r = world.radius[i]!;
-    avoidObstacles(this.obstacles, lx, ly, world.velX[i]!, world.velY[i]!, r, this.obst, acc, this.tmp);
+    avoidObstacles(this.obstacles, lx, ly, world.velX[i]!, world.velY[i]!, dvx, dvy, r, this.obst, acc, this.tmp);
     dvx += acc[0]!; dvy += acc[1]!;
     const vmax = pref * this.maxFactor;
     let s2 = dvx * dvx + dvy * dvy;

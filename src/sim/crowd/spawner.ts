@@ -1,10 +1,10 @@
-import { dcos, dsin } from '../math/det-math';
+import { datan2 } from '../math/det-math';
 import type { Rng, RngStreams } from '../random/rng-streams';
 import type { SceneDefinition } from '../scene/scene-schema';
 import type { SimContext } from '../sim-context';
 import { NeighbourBuffer } from '../spatial/neighbour-index';
 import { Gender, Kind } from '../world/entity-kind';
-import { Flag, type World } from '../world/world';
+import { Flag } from '../world/world';
 import { BusState, dwellLeftS } from './bus-schedule';
 import { clippedNormal } from './clipped-normal';
 import { CrowdAgents, Group, MAX_PATH_POINTS, PathEnd, PointFlag, Posture, Role } from './crowd-agents';
@@ -170,7 +170,7 @@ export class CrowdSpawner {
     if (!this.isClear(ctx, x + L.originX[t]!, y + L.originY[t]!)) return false;
     const P = this.scene.pedestrians.speed;
     const v = clippedNormal(rng, P.meanMps, P.sdMps, P.minMps, P.maxMps);
-    const yaw = Math.atan2 === undefined ? 0 : headingOf(dx, dy);
+    const yaw = headingOf(dx, dy);
     const slot = this.addPerson(ctx, agents, t, x, y, yaw, false, Group.ambient, rng, v, false);
     ctx.world.velX[slot] = dx * v; ctx.world.velY[slot] = dy * v;
     agents.lat[slot] = lat;
@@ -318,11 +318,13 @@ export class CrowdSpawner {
     agents.pathIdx[slot] = 0;
     agents.lat[slot] = 0;
     // Step out to the front of the shelter line, then to the door.
-    const frontY = this.doorY + (y > this.doorY ? 1 : -1) * 1.0;
-    agents.pushPoint(slot, x, (y + frontY) / 2 > y - 1.5 ? Math.min(y, Math.max(frontY, y - 1.5)) : y, PointFlag.exact);
+    const side = y > this.doorY ? 1 : -1;
+    const frontY = this.doorY + side * 1.0;
+    const stepY = side > 0 ? Math.max(frontY, y - 1.5) : Math.min(frontY, y + 1.5);
+    agents.pushPoint(slot, x, stepY, PointFlag.exact);
     agents.pushPoint(slot, doorX, frontY, 0);
     agents.pushPoint(slot, doorX, this.doorY, PointFlag.exact);
-    agents.pathIdx[slot] = 1;
+    agents.pathIdx[slot] = 0;
     agents.pathEnd[slot] = PathEnd.board;
   }
 
@@ -391,7 +393,8 @@ export class CrowdSpawner {
           const s = this.freeSpot(t, true);
           if (s >= 0) this.spawnWaiter(ctx, agents, t, s, true, false);
         } else {
-          this.spawnWalkingSubject(ctx, agents, t, false);
+          // Several may have left in one step: a few tries, each with a new lateral place.
+          for (let k = 0; k < 4 && this.subjectsLive[t]! < plan.subjectsPerTile[t]!; k++) this.spawnWalkingSubject(ctx, agents, t, false);
         }
       }
       if (waiting && this.othersLive[t]! < plan.othersPerTile[t]!) {
@@ -431,8 +434,5 @@ export class CrowdSpawner {
 
 /** Heading (radians) of the unit direction (dx, dy), by the deterministic atan2. */
 function headingOf(dx: number, dy: number): number {
-  return datan2Local(dy, dx);
+  return datan2(dy, dx);
 }
-
-import { datan2 as datan2Local } from '../math/det-math';
-export const _unused = [dcos, dsin];

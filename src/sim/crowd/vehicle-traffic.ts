@@ -40,6 +40,8 @@ export class VehicleTraffic {
   /** Slots of buses whose doors just opened this step (read by the spawner), and their count. */
   readonly openedBuses: Int32Array;
   openedCount = 0;
+  /** Buses spawned so far: bus k serves line k mod lines. */
+  private busSerial = 0;
 
   constructor(private readonly scene: SceneDefinition, private readonly layout: CrowdLayout, private readonly rng: Rng, dt: number) {
     const T = layout.plan.tiles;
@@ -94,6 +96,7 @@ export class VehicleTraffic {
     agents.reset(slot, world.uid[slot]!, Role.vehicle, t);
     agents.speed[slot] = v;
     agents.busState[slot] = bus ? BusState.approach : BusState.leaving;
+    if (bus) agents.line[slot] = this.busSerial++ % (b?.lines ?? 1);
     this.pushBack(q, slot);
     return slot;
   }

@@ -5,8 +5,8 @@ import type { Rng } from '../random/rng-streams';
 /**
  * Watchfulness (paper, Section 4: "the avatars are always attentive to changes in surrounding
  * potential targets ... even during a gaze shift"): at each behaviour tick during a gaze, a NEW
- * potential target (one that was not among the potential targets at the previous tick) that lies
- * in a higher-priority attention area than the current target's, or in a closer proxemic zone,
+ * potential target (an entity not perceived at all at the previous tick: it just appeared) that
+ * lies in a higher-priority attention area than the current target's, or in a closer proxemic zone,
  * may cut the gaze short once it has lasted `minGazeS` seconds, with `interruptProbability`.
  */
 export type WatchfulnessConfig = SimConfig['watchfulness'];
@@ -17,7 +17,7 @@ export const DIRECTION_ZONE = 5;
 
 /**
  * Index in `set` of the newcomer that could interrupt the current gaze, or -1. `prev` holds the
- * previous tick's potential targets as (slot, uid) pairs in ascending slot order, `prevCount`
+ * previous tick's perceived entities as (slot, uid) pairs in ascending slot order, `prevCount`
  * pairs; `set` is in ascending slot order too, so one merge walk finds the newcomers. Among them
  * the one in the best area wins, then the closest zone, then the lowest slot. Only eligible
  * entries (`set.eligible`, i.e. potential and not in memory) count. No random draw.

@@ -1,5 +1,8 @@
-import { datan2, wrapAngle } from '../math/det-math';
+import { DEG, datan2, TWO_PI, wrapAngle } from '../math/det-math';
 import { GazeMode, type World } from '../world/world';
+
+/** Beyond this yaw from the body facing (150 degrees) a target counts as behind. */
+const BEHIND = 150 * DEG;
 
 /**
  * The desired gaze direction of a person: the direction from its eyes (position at eye height
@@ -10,8 +13,9 @@ import { GazeMode, type World } from '../world/world';
  * - Every idle mode except `random` is kept at or below level (pitch <= 0): the paper's subjects
  *   "almost never look up, up-left or up-right" (Study 2). A point above eye height (a lamp top,
  *   a bus roof) is looked at level, in its direction. Only the `random` baseline may look up.
- * - The yaw is unwrapped near `nearYaw` (the current realised gaze yaw relative to the body), so
- *   that a target straight behind does not flip between +180 and -180 degrees from step to step.
+ * - A target nearly behind (beyond +-150 degrees) is taken on the side nearer to `nearYaw` (the
+ *   current realised gaze yaw relative to the body, radians), so that it does not flip between
+ *   +180 and -180 degrees from step to step; the yaw may then exceed PI (out of reach anyway).
  *
  * Reused for every person: results in fields, no allocation.
  */
@@ -36,7 +40,13 @@ export class GazeDirection {
     let yaw = 0;
     if (horiz > 1e-9) {
       yaw = wrapAngle(datan2(dy, dx) - world.bodyYaw[slot]!);
-      yaw = nearYaw + wrapAngle(yaw - nearYaw);
+      if (yaw > BEHIND || yaw < -BEHIND) {
+        // Nearly behind: keep turning on the side the gaze is on rather than flipping across.
+        const alt = yaw > 0 ? yaw - TWO_PI : yaw + TWO_PI;
+        const dAlt = alt - nearYaw;
+        const dYaw = yaw - nearYaw;
+        if (dAlt * dAlt < dYaw * dYaw) yaw = alt;
+      }
     }
     let pitch = horiz > 1e-9 || dh !== 0 ? datan2(dh, horiz) : 0;
     if (mode !== GazeMode.random && pitch > 0) pitch = 0;

@@ -18,7 +18,7 @@ export class RealisationState {
 
   /** Simulated time at which the head and torso start moving for the current gaze shift, seconds. */
   headStartAt = new Float64Array(0);
-  /** Head goal (rel. torso) and torso goal (rel. body) held during the head latency, radians. */
+  /** Head goal (yaw rel. body, pitch) and torso goal (rel. body) held during the head latency, radians. */
   headGoalYaw = new Float64Array(0);
   headGoalPitch = new Float64Array(0);
   torsoGoal = new Float64Array(0);

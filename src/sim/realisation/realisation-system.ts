@@ -23,7 +23,7 @@ const TIME_EPS = 1e-9;
  *
  * - eyes move first within their range; the head follows after `head.latencyS` and takes over
  *   what the eyes cannot reach; the eyes counter-rotate as the head turns; the torso turns only
- *   for large, lasting shifts. Peak speeds (eyes 360, head 100, torso 12 degrees/s by default)
+ *   for large, lasting shifts (and relaxes back with gazes near ahead). Peak speeds (eyes 360, head 100, torso 12 degrees/s by default)
  *   are hard bounds, scaled by the person's speed class (slow, neutral, fast; drawn once per
  *   person from `speedClassMix` of the scene's situation);
  * - idle gaze never pitches up (only the `random` baseline may); looking at the ground pitches
@@ -93,10 +93,10 @@ export class RealisationSystem implements SimSystem {
         mode === GazeMode.none && st.lastGazeMode[slot] === GazeMode.none &&
         world.torsoYaw[slot] === 0 && world.headYaw[slot] === 0 && world.headPitch[slot] === 0 &&
         world.eyeYaw[slot] === 0 && world.eyePitch[slot] === 0 &&
-        st.headGoalYaw[slot] === 0 && st.headGoalPitch[slot] === 0 && st.torsoGoal[slot] === 0
+        st.headGoalYaw[slot] === 0 && st.headGoalPitch[slot] === 0 && st.torsoGoal[slot] === 0 &&
+        st.torsoVel[slot] === 0 && st.headVelYaw[slot] === 0 && st.headVelPitch[slot] === 0 &&
+        st.gazeVelYaw[slot] === 0 && st.gazeVelPitch[slot] === 0
       ) {
-        st.torsoVel[slot] = 0; st.headVelYaw[slot] = 0; st.headVelPitch[slot] = 0;
-        st.gazeVelYaw[slot] = 0; st.gazeVelPitch[slot] = 0;
         this.blinks.update(world, st, slot, time, p, emit, ctx.events);
         continue;
       }
@@ -115,8 +115,11 @@ export class RealisationSystem implements SimSystem {
         st.lastGazeTarget[slot] = world.gazeTarget[slot]!;
         const startAt = time + p.headLatencyS;
         st.headStartAt[slot] = startAt;
-        this.head.goal(dir.yaw - t0, dir.pitch, p);
-        const ay = this.head.goalYaw - hy0;
+        // Planned head movement as seen from the body: the head's final orientation with the torso
+        // at its goal for this gaze, against where the head is now.
+        const tg = this.torso.goal(dir.yaw, world.gazeEnd[slot]! - gazeStart, t0, p);
+        this.head.goal(dir.yaw - tg, dir.pitch, p);
+        const ay = tg + this.head.goalYaw - (t0 + hy0);
         const ap = this.head.goalPitch - hp0;
         this.blinks.onGazeShift(st, slot, time, startAt, Math.sqrt(ay * ay + ap * ap), p);
       }
@@ -126,20 +129,25 @@ export class RealisationSystem implements SimSystem {
       const following = time > st.headStartAt[slot]! + TIME_EPS;
 
       // Torso: toward its goal for this gaze once the head latency has passed (held before).
-      if (following) st.torsoGoal[slot] = this.torso.goal(dir.yaw, world.gazeEnd[slot]! - gazeStart, p);
+      if (following) st.torsoGoal[slot] = this.torso.goal(dir.yaw, world.gazeEnd[slot]! - gazeStart, t0, p);
       this.torso.step(world, st, slot, st.torsoGoal[slot]!, p.torsoPeak * scale, p.torsoAccel * scale, dt, p);
       const dT = this.torso.delta;
 
       // Head: after the latency it tracks the gaze (relative to the turned torso); before, it holds its goal.
+      // The held goal is kept relative to the body, so a torso still turning does not carry the head along.
+      const t1 = world.torsoYaw[slot]!;
       if (following) {
-        this.head.goal(dir.yaw - world.torsoYaw[slot]!, dir.pitch, p);
-        st.headGoalYaw[slot] = this.head.goalYaw;
+        this.head.goal(dir.yaw - t1, dir.pitch, p);
+        st.headGoalYaw[slot] = this.head.goalYaw + t1;
         st.headGoalPitch[slot] = this.head.goalPitch;
       }
       const headCap = idle ? (hp0 > 0 ? hp0 : 0) : p.headUp;
       let hgp = st.headGoalPitch[slot]!;
       if (hgp > headCap) hgp = headCap;
-      this.head.step(world, st, slot, st.headGoalYaw[slot]!, hgp, p.headPeak * scale, p.headAccel * scale, dt, p, headCap);
+      let hgy = st.headGoalYaw[slot]! - t1;
+      if (hgy > p.headYawRange) hgy = p.headYawRange;
+      else if (hgy < -p.headYawRange) hgy = -p.headYawRange;
+      this.head.step(world, st, slot, hgy, hgp, p.headPeak * scale, p.headAccel * scale, dt, p, headCap);
 
       // Eyes: straight to the target now, counter-rotating against this step's head and torso motion.
       const gp0 = hp0 + world.eyePitch[slot]!;
@@ -165,7 +173,7 @@ export class RealisationSystem implements SimSystem {
     st.lastGazeMode[slot] = GazeMode.none;
     st.lastGazeTarget[slot] = -1;
     st.headStartAt[slot] = -Infinity;
-    st.headGoalYaw[slot] = world.headYaw[slot]!;
+    st.headGoalYaw[slot] = world.torsoYaw[slot]! + world.headYaw[slot]!;
     st.headGoalPitch[slot] = world.headPitch[slot]!;
     st.torsoGoal[slot] = world.torsoYaw[slot]!;
     st.torsoVel[slot] = 0; st.headVelYaw[slot] = 0; st.headVelPitch[slot] = 0;

@@ -7,8 +7,11 @@ import type { RealisationState } from './realisation-state';
  * The torso (yaw relative to the body, radians): it turns only for large, lasting gaze shifts,
  * slowly (peak about 12 degrees/s). When the desired gaze yaw is beyond `thresholdDeg` and the
  * gaze is planned to last at least `minGazeS`, the torso takes the part beyond the threshold
- * (within its range), so the head and eyes keep the rest; for any other gaze it relaxes back
- * toward the body facing (0). Rotation about the vertical only.
+ * (within its range), so the head and eyes keep the rest. A large but short glance leaves the
+ * torso where it is; a gaze within the threshold lets it relax back toward the body facing (0).
+ * Either way the torso turns at least as far as needed to bring the target within reach of head
+ * and eyes (range permitting).
+ * Rotation about the vertical only.
  */
 export class TorsoController {
   /** Signed yaw change of the last `step`, radians. */
@@ -16,13 +19,26 @@ export class TorsoController {
 
   constructor(private readonly profile: AngularProfile) {}
 
-  /** Torso goal relative to the body for a desired gaze yaw (rel. body, radians) and the gaze's planned duration (s). */
-  goal(desiredYaw: number, plannedS: number, p: RealisationParams): number {
+  /**
+   * Torso goal relative to the body for a desired gaze yaw (rel. body, radians), the gaze's planned
+   * duration (s) and the torso's current yaw (radians).
+   */
+  goal(desiredYaw: number, plannedS: number, current: number, p: RealisationParams): number {
     const a = desiredYaw < 0 ? -desiredYaw : desiredYaw;
-    if (a <= p.torsoThreshold || plannedS < p.torsoMinGazeS) return 0;
-    let t = a - p.torsoThreshold;
-    if (t > p.torsoYawRange) t = p.torsoYawRange;
-    return desiredYaw < 0 ? -t : t;
+    let g: number;
+    if (a <= p.torsoThreshold) g = 0;
+    else if (plannedS < p.torsoMinGazeS) g = current;
+    else {
+      const t = a - p.torsoThreshold;
+      g = desiredYaw < 0 ? -t : t;
+    }
+    // Never leave the target out of reach of head and eyes when the torso could bring it in.
+    const reach = p.headYawRange + p.eyeYawRange;
+    if (g < desiredYaw - reach) g = desiredYaw - reach;
+    else if (g > desiredYaw + reach) g = desiredYaw + reach;
+    if (g > p.torsoYawRange) g = p.torsoYawRange;
+    else if (g < -p.torsoYawRange) g = -p.torsoYawRange;
+    return g;
   }
 
   /** Moves the torso of `slot` one step toward `goal` at up to `peak` rad/s (speed class applied by the caller). */

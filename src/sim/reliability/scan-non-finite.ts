@@ -19,19 +19,22 @@ export interface ScanOptions {
   maxHits?: number;
   /** Do not descend deeper than this many levels below the root (default 12). */
   maxDepth?: number;
+  /** Report only NaN, not +-Infinity (for state that uses infinities as "never" sentinels). */
+  nanOnly?: boolean;
 }
 
 /** Returns the non-finite numbers reachable from `root`, each with its path below `name`. */
 export function scanNonFinite(root: unknown, name = '(root)', options: ScanOptions = {}): NonFiniteHit[] {
   const maxHits = options.maxHits ?? 20;
   const maxDepth = options.maxDepth ?? 12;
+  const bad = options.nanOnly ? (x: number) => Number.isNaN(x) : (x: number) => !Number.isFinite(x);
   const hits: NonFiniteHit[] = [];
   const seen = new WeakSet<object>();
 
   const visit = (v: unknown, path: string, depth: number): void => {
     if (hits.length >= maxHits) return;
     if (typeof v === 'number') {
-      if (!Number.isFinite(v)) hits.push({ path, value: v });
+      if (bad(v)) hits.push({ path, value: v });
       return;
     }
     if (v === null || typeof v !== 'object') return;
@@ -41,7 +44,7 @@ export function scanNonFinite(root: unknown, name = '(root)', options: ScanOptio
       if (v instanceof Float64Array || v instanceof Float32Array) {
         for (let i = 0; i < v.length; i++) {
           const x = v[i]!;
-          if (!Number.isFinite(x)) {
+          if (bad(x)) {
             hits.push({ path: `${path}[${i}]`, value: x });
             if (hits.length >= maxHits) return;
           }

@@ -71,11 +71,15 @@ export function planTiles(scene: SceneDefinition, scale: number, subjects: numbe
   for (let t = 0; t < tiles; t++) subjectsPerTile[t] = share(subjects, tiles, t);
   const flowCounts = new Int32Array(tiles * flows.length);
   const othersPerTile = new Int32Array(tiles);
+  // The remainders of successive flows go to successive tiles (round robin), so that no tile
+  // collects one extra person from every flow and the per-tile totals differ by at most one.
+  const offset = new Int32Array(flows.length + 1);
+  for (let f = 0; f < flows.length; f++) offset[f + 1] = (offset[f]! + flowTotals[f]!) % ambientTiles;
   for (let t = 0; t < tiles; t++) {
     // Tiles beyond those the ambient crowd needs repeat its per-tile density.
     const a = t % ambientTiles;
-    for (let f = 0; f < flows.length; f++) flowCounts[t * flows.length + f] = share(flowTotals[f]!, ambientTiles, a);
-    othersPerTile[t] = share(othersTotal, ambientTiles, a);
+    for (let f = 0; f < flows.length; f++) flowCounts[t * flows.length + f] = share(flowTotals[f]!, ambientTiles, (a - offset[f]! + ambientTiles) % ambientTiles);
+    othersPerTile[t] = share(othersTotal, ambientTiles, (a - offset[flows.length]! + ambientTiles) % ambientTiles);
   }
   const lanes = scene.vehicles.cars.lanes;
   const carRatePerMin = new Float64Array(lanes.length);

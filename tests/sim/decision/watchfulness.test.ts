@@ -66,7 +66,7 @@ describe('watchfulness in the running behaviour', () => {
   function scenario(patch: unknown) {
     const h = harness('waiting', {
       seed: 2,
-      waiting: { table: { extra: { object: { look: 1, minS: 20, maxS: 20, avgS: 20 } } } },
+      waiting: { table: { extra: { object: { look: 1, minS: 20, maxS: 20, avgS: 20 } }, social: { person: { look: 1 } } } },
       watchfulness: { interruptProbability: 1, minGazeS: 0.2 },
       ...(patch as object),
     });
@@ -94,6 +94,16 @@ describe('watchfulness in the running behaviour', () => {
     expect(next.gaze.reason).toBe('interrupted');
     expect(next.gaze.targetId).toBe(w.uid[person]);
     expect(next.gaze.start).toBe(end.gaze.end);
+    expect(next.gaze.lookP).toBe(1);
+  });
+
+  it('the newcomer\'s look probability still applies: an avoided type (look 0) makes the subject avert instead', () => {
+    const { g } = scenario({ waiting: { table: { extra: { object: { look: 1, minS: 20, maxS: 20, avgS: 20 } }, social: { person: { look: 0 } } } } });
+    const end = g.find((e) => e.type === 'gaze-end')!;
+    expect(end.gaze.endCause).toBe('interrupted');
+    const next = g[g.indexOf(end) + 1]!;
+    expect(next.gaze.direction).not.toBe('entity');
+    expect(next.gaze.reason).toBe('fallback');
   });
 
   it('with watchfulness disabled the gaze runs its full 20 s', () => {

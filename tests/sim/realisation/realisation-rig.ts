@@ -24,7 +24,8 @@ export class RealisationRig {
 
   constructor(seed: number, situation: 'waiting' | 'walking' = 'walking', patch: unknown = {}) {
     const config: SimConfig = configWith({ seed, ...(patch as object) });
-    const scene: SceneDefinition = { name: 'test', label: 'Test', situation, defaultSubjects: 0 };
+    // Realisation reads only the scene's situation; the rest of a scene (layout, crowd) is not needed here.
+    const scene = { name: 'test', label: 'Test', situation, defaultSubjects: 0 } as unknown as SceneDefinition;
     this.ctx = {
       world: this.world, config, scene, rng: new RngStreams(seed), events: new EventBus(),
       index: new BruteForceIndex(), time: 0, stepIndex: 0, dt: 1 / config.stepHz,

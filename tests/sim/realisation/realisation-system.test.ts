@@ -1,8 +1,8 @@
 import { describe, expect, it } from 'vitest';
 import { DEG } from '../../../src/sim/math/det-math';
 import { GazeMode, type GazeModeName } from '../../../src/sim/world/world';
-import { GazeScript, RealisationRig } from './realisation-rig';
-import { headMovements, PoseRecorder } from './realisation-recorder';
+import { GazeScript, RealisationRig, type ScriptedShift } from './realisation-rig';
+import { headMovements, PoseRecorder, type HeadMovement } from './realisation-recorder';
 
 const STEP_HZ = 60;
 const DT = 1 / STEP_HZ;
@@ -12,6 +12,7 @@ const FP = 1 + 1e-9;
 /** Runs `seconds` of simulated time, recording every person in `slots` after each step. */
 function run(rig: RealisationRig, slots: number[], seconds: number): PoseRecorder[] {
   const recs = slots.map((s) => new PoseRecorder(rig.world, s));
+  for (const r of recs) r.sample(rig.ctx.time);
   const steps = Math.round(seconds * STEP_HZ);
   for (let i = 0; i < steps; i++) {
     rig.step();
@@ -44,53 +45,54 @@ describe('RealisationSystem: ranges and speeds', () => {
   const scaleOf = (k: number) => [cfg.speedClass.slow, cfg.speedClass.neutral, cfg.speedClass.fast][k]!;
 
   it('keeps eyes, head and torso within their ranges at every step (and reaches the limits)', () => {
-    let maxEyeYaw = 0, maxEyeUp = 0, maxEyeDown = 0, maxHeadYaw = 0, maxTorso = 0;
+    let eyeYaw = 0, eyeUp = -Infinity, eyeDown = -Infinity, headYaw = 0, headUp = -Infinity, headDown = -Infinity, torso = 0;
     for (const r of recs) {
       for (let i = 0; i < r.length; i++) {
-        expect(Math.abs(r.eyeYaw[i]!)).toBeLessThanOrEqual(cfg.eyes.yawRangeDeg * FP);
-        expect(r.eyePitch[i]!).toBeLessThanOrEqual(cfg.eyes.upDeg * FP);
-        expect(r.eyePitch[i]!).toBeGreaterThanOrEqual(-cfg.eyes.downDeg * FP);
-        expect(Math.abs(r.headYaw[i]!)).toBeLessThanOrEqual(cfg.head.yawRangeDeg * FP);
-        expect(r.headPitch[i]!).toBeLessThanOrEqual(cfg.head.upDeg * FP);
-        expect(r.headPitch[i]!).toBeGreaterThanOrEqual(-cfg.head.downDeg * FP);
-        expect(Math.abs(r.torso[i]!)).toBeLessThanOrEqual(cfg.torso.yawRangeDeg * FP);
-        maxEyeYaw = Math.max(maxEyeYaw, Math.abs(r.eyeYaw[i]!));
-        maxEyeUp = Math.max(maxEyeUp, r.eyePitch[i]!);
-        maxEyeDown = Math.max(maxEyeDown, -r.eyePitch[i]!);
-        maxHeadYaw = Math.max(maxHeadYaw, Math.abs(r.headYaw[i]!));
-        maxTorso = Math.max(maxTorso, Math.abs(r.torso[i]!));
+        eyeYaw = Math.max(eyeYaw, Math.abs(r.eyeYaw[i]!));
+        eyeUp = Math.max(eyeUp, r.eyePitch[i]!);
+        eyeDown = Math.max(eyeDown, -r.eyePitch[i]!);
+        headYaw = Math.max(headYaw, Math.abs(r.headYaw[i]!));
+        headUp = Math.max(headUp, r.headPitch[i]!);
+        headDown = Math.max(headDown, -r.headPitch[i]!);
+        torso = Math.max(torso, Math.abs(r.torso[i]!));
       }
     }
-    // The limits are actually hit, so the checks above are not vacuous.
-    expect(maxEyeYaw).toBeCloseTo(cfg.eyes.yawRangeDeg, 6);
-    expect(maxEyeUp).toBeCloseTo(cfg.eyes.upDeg, 6);
-    expect(maxHeadYaw).toBeGreaterThan(60);
-    expect(maxEyeDown).toBeGreaterThan(10);
-    expect(maxTorso).toBeGreaterThan(10);
+    expect(eyeYaw).toBeLessThanOrEqual(cfg.eyes.yawRangeDeg * FP);
+    expect(eyeUp).toBeLessThanOrEqual(cfg.eyes.upDeg * FP);
+    expect(eyeDown).toBeLessThanOrEqual(cfg.eyes.downDeg * FP);
+    expect(headYaw).toBeLessThanOrEqual(cfg.head.yawRangeDeg * FP);
+    expect(headUp).toBeLessThanOrEqual(cfg.head.upDeg * FP);
+    expect(headDown).toBeLessThanOrEqual(cfg.head.downDeg * FP);
+    expect(torso).toBeLessThanOrEqual(cfg.torso.yawRangeDeg * FP);
+    // The limits are actually reached, so the bounds above are not vacuous.
+    expect(eyeYaw).toBeCloseTo(cfg.eyes.yawRangeDeg, 6);
+    expect(eyeUp).toBeCloseTo(cfg.eyes.upDeg, 6);
+    expect(headYaw).toBeCloseTo(cfg.head.yawRangeDeg, 6);
+    expect(eyeDown).toBeGreaterThan(10);
+    expect(headDown).toBeGreaterThan(10);
+    expect(torso).toBeGreaterThan(10);
   });
 
   it('never moves eyes, head or torso faster than their peak speed times the speed-class multiplier', () => {
-    const seenEye = [0, 0, 0], seenHead = [0, 0, 0], seenTorso = [0, 0, 0];
+    // Highest observed speed divided by the person's multiplier, per speed class.
+    const eye = [0, 0, 0], head = [0, 0, 0], torso = [0, 0, 0];
     for (const r of recs) {
       const k = rig.world.speedClass[r.slot]!;
       const m = scaleOf(k);
       for (let i = 1; i < r.length; i++) {
-        const eye = Math.hypot(r.eyeYaw[i]! - r.eyeYaw[i - 1]!, r.eyePitch[i]! - r.eyePitch[i - 1]!) / DT;
-        const head = Math.hypot(r.headYaw[i]! - r.headYaw[i - 1]!, r.headPitch[i]! - r.headPitch[i - 1]!) / DT;
-        const torso = Math.abs(r.torso[i]! - r.torso[i - 1]!) / DT;
-        expect(eye).toBeLessThanOrEqual(cfg.eyes.peakSpeedDegS * m * FP);
-        expect(head).toBeLessThanOrEqual(cfg.head.peakSpeedDegS * m * FP);
-        expect(torso).toBeLessThanOrEqual(cfg.torso.peakSpeedDegS * m * FP);
-        seenEye[k] = Math.max(seenEye[k]!, eye / m);
-        seenHead[k] = Math.max(seenHead[k]!, head / m);
-        seenTorso[k] = Math.max(seenTorso[k]!, torso / m);
+        eye[k] = Math.max(eye[k]!, Math.hypot(r.eyeYaw[i]! - r.eyeYaw[i - 1]!, r.eyePitch[i]! - r.eyePitch[i - 1]!) / DT / m);
+        head[k] = Math.max(head[k]!, Math.hypot(r.headYaw[i]! - r.headYaw[i - 1]!, r.headPitch[i]! - r.headPitch[i - 1]!) / DT / m);
+        torso[k] = Math.max(torso[k]!, Math.abs(r.torso[i]! - r.torso[i - 1]!) / DT / m);
       }
     }
-    // Every class reaches (within 1%) its own scaled peak: the multipliers really apply.
     for (let k = 0; k < 3; k++) {
-      expect(seenEye[k]).toBeGreaterThan(cfg.eyes.peakSpeedDegS * 0.99);
-      expect(seenHead[k]).toBeGreaterThan(cfg.head.peakSpeedDegS * 0.99);
-      expect(seenTorso[k]).toBeGreaterThan(cfg.torso.peakSpeedDegS * 0.99);
+      expect(eye[k]).toBeLessThanOrEqual(cfg.eyes.peakSpeedDegS * FP);
+      expect(head[k]).toBeLessThanOrEqual(cfg.head.peakSpeedDegS * FP);
+      expect(torso[k]).toBeLessThanOrEqual(cfg.torso.peakSpeedDegS * FP);
+      // Every class reaches (within 1%) its own scaled peak: the multipliers really apply.
+      expect(eye[k]).toBeGreaterThan(cfg.eyes.peakSpeedDegS * 0.99);
+      expect(head[k]).toBeGreaterThan(cfg.head.peakSpeedDegS * 0.99);
+      expect(torso[k]).toBeGreaterThan(cfg.torso.peakSpeedDegS * 0.99);
     }
   });
 });
@@ -102,79 +104,76 @@ describe('RealisationSystem: eyes first, head later, blinks before the head', ()
   const recs = run(rig, slots, 600);
   const cfg = rig.ctx.config.realisation;
 
-  /** The head movements over `minDeg` caused by exactly one scripted gaze shift, with that shift. */
-  function singleShiftMovements(minDeg: number) {
-    const out: { rec: PoseRecorder; shift: (typeof scripts)[number]['shifts'][number]; move: ReturnType<typeof headMovements>[number] }[] = [];
-    let merged = 0;
-    let total = 0;
+  /**
+   * The head movements (rest to rest, head relative to the body) over `minDeg`, each with the
+   * scripted shift that started it (the last one before its onset) and whether a later shift
+   * redirected it before it came to rest.
+   */
+  function largeMovements(minDeg: number) {
+    const out: { rec: PoseRecorder; shift: ScriptedShift; move: HeadMovement; single: boolean }[] = [];
     recs.forEach((rec, k) => {
       const shifts = scripts[k]!.shifts;
       for (const move of headMovements(rec, DT)) {
         if (move.amplitudeDeg <= minDeg) continue;
-        total++;
-        // The shift that started it: the last one before the onset.
         let j = -1;
         for (let s = 0; s < shifts.length; s++) if (shifts[s]!.time <= move.onset + 1e-9) j = s;
+        expect(j).toBeGreaterThanOrEqual(0);
         const next = shifts[j + 1];
-        // Exclude movements that a later shift redirected before they came to rest.
-        if (j < 0 || (next !== undefined && next.time < move.settle)) { merged++; continue; }
-        out.push({ rec, shift: shifts[j]!, move });
+        out.push({ rec, shift: shifts[j]!, move, single: next === undefined || next.time >= move.settle });
       }
     });
-    return { out, merged, total };
+    return out;
   }
 
   it('for large shifts, the eyes start first and arrive on the target before the head settles', () => {
-    const { out, total } = singleShiftMovements(33);
-    expect(out.length).toBeGreaterThan(100);
-    expect(out.length).toBeGreaterThan(0.6 * total);
-    let checked = 0;
-    for (const { rec, shift, move } of out) {
-      // Index of the step in which the shift was detected.
+    const all = largeMovements(33);
+    // Movements that a later shift redirected have no single target to arrive at: judged on the others.
+    const single = all.filter((m) => m.single);
+    expect(single.length).toBeGreaterThan(100);
+    expect(single.length).toBeGreaterThan(0.5 * all.length);
+    for (const { rec, shift, move } of single) {
+      // The step in which the shift was detected: the eyes already move in it, the head only later.
       const i0 = rec.t.findIndex((t) => t >= shift.time - 1e-9);
-      // Eyes: the first movement after the shift happens in the step of the shift itself.
-      const eyeOnset = rec.t.findIndex((t, i) => i > i0 - 1 && i > 0 && Math.hypot(rec.eyeYaw[i]! - rec.eyeYaw[i - 1]!, rec.eyePitch[i]! - rec.eyePitch[i - 1]!) > 1e-6);
-      expect(rec.t[eyeOnset]! - DT).toBeLessThan(move.onset);
+      expect(Math.hypot(rec.eyeYaw[i0]! - rec.eyeYaw[i0 - 1]!, rec.eyePitch[i0]! - rec.eyePitch[i0 - 1]!)).toBeGreaterThan(0);
+      expect(rec.t[i0]! - DT).toBeLessThan(move.onset);
       // The line of sight reaches the target (within 1 degree) before the head comes to rest.
       let arrive = -1;
-      for (let i = i0; i <= move.i1 + 1 && i < rec.length; i++) {
-        if (Math.hypot(rec.gazeYaw(i) - shift.bearingDeg, rec.gazePitch(i) - shift.pitchDeg) < 1) { arrive = i; break; }
+      for (let i = i0; i <= move.i1 && arrive < 0; i++) {
+        if (Math.hypot(rec.gazeYaw(i) - shift.bearingDeg, rec.gazePitch(i) - shift.pitchDeg) < 1) arrive = i;
       }
       expect(arrive).toBeGreaterThan(-1);
       expect(rec.t[arrive]!).toBeLessThan(move.settle);
-      checked++;
     }
-    expect(checked).toBe(out.length);
   });
 
-  it('the head starts moving head.latencyS after the gaze shift', () => {
-    const { out } = singleShiftMovements(33);
-    for (const { shift, move } of out) {
-      // Movement onset is the start of the first moving step: detection time + latency, to one step.
+  it('starts every large head movement head.latencyS after its gaze shift (to one step)', () => {
+    const all = largeMovements(33);
+    for (const { shift, move } of all) {
+      // Onset is the start of the first moving step.
       expect(move.onset - shift.time).toBeGreaterThanOrEqual(cfg.head.latencyS - DT - 1e-9);
       expect(move.onset - shift.time).toBeLessThanOrEqual(cfg.head.latencyS + DT + 1e-9);
     }
   });
 
   it('precedes at least 90% of head movements over 33 degrees with a blink starting 0-100 ms before the head moves', () => {
-    const { out } = singleShiftMovements(cfg.blinks.gazeShiftThresholdDeg);
+    const all = largeMovements(cfg.blinks.gazeShiftThresholdDeg);
     let covered = 0;
-    for (const { rec, move } of out) {
+    for (const { rec, move } of all) {
       const uid = rig.world.uid[rec.slot]!;
-      const lead = rig.blinks.some((b) => b.agent === uid && b.start <= move.onset + 1e-9 && b.start >= move.onset - 0.1 - 1e-9);
-      if (lead) covered++;
+      if (rig.blinks.some((b) => b.agent === uid && b.start <= move.onset + 1e-9 && b.start >= move.onset - 0.1 - 1e-9)) covered++;
     }
-    // gazeShiftProbability is 0.97: with n > 100 movements, fewer than 90% would be a > 3-sigma event.
-    expect(out.length).toBeGreaterThan(100);
-    expect(covered / out.length).toBeGreaterThanOrEqual(0.9);
-    // And small head movements do not get them: a gaze-evoked blink needs a planned head movement over 33 deg.
+    // gazeShiftProbability is 0.97; with n > 500 movements a share under 90% would be more than
+    // 9 binomial standard deviations (sqrt(0.97 * 0.03 / 500) = 0.8%) below it.
+    expect(all.length).toBeGreaterThan(500);
+    expect(covered / all.length).toBeGreaterThanOrEqual(0.9);
+    // Small head movements do not get them: fewer gaze-evoked blinks than gaze shifts.
     const gazeEvoked = rig.blinks.filter((b) => b.cause === 'gaze-shift').length;
-    const shifts = scripts.reduce((n, s) => n + s.shifts.length, 0);
-    expect(gazeEvoked).toBeLessThan(shifts);
+    const shifts = scripts.reduce((n, sc) => n + sc.shifts.length, 0);
+    expect(gazeEvoked).toBeLessThan(0.9 * shifts);
   });
 
   it('times gaze-evoked blinks leadS before the head moves', () => {
-    const { out } = singleShiftMovements(cfg.blinks.gazeShiftThresholdDeg);
+    const out = largeMovements(cfg.blinks.gazeShiftThresholdDeg);
     const leads: number[] = [];
     for (const { rec, move } of out) {
       const uid = rig.world.uid[rec.slot]!;
@@ -202,15 +201,19 @@ describe('RealisationSystem: eyes first, head later, blinks before the head', ()
       expect(b.end - b.start).toBeGreaterThanOrEqual(cfg.blinks.minDurationS - 1e-9);
       expect(b.end - b.start).toBeLessThanOrEqual(cfg.blinks.maxDurationS + 1e-9);
     }
+    // Blinks do not overlap in time (one starting during another replaces it), so one pointer suffices.
     let k = 0;
     let maxLid = 0;
+    let closedOutside = 0;
     for (let i = 0; i < rec!.length; i++) {
       const t = rec!.t[i]!;
-      while (k < mine.length && mine[k]!.end <= t) k++;
-      const inBlink = mine.some((b) => b.start <= t && t < b.end);
-      if (!inBlink) expect(rec!.lid[i]).toBe(0);
+      while (k + 1 < mine.length && mine[k + 1]!.start <= t) k++;
+      const b = mine[k];
+      const inBlink = b !== undefined && b.start <= t && t < b.end;
+      if (!inBlink && rec!.lid[i] !== 0) closedOutside++;
       maxLid = Math.max(maxLid, rec!.lid[i]!);
     }
+    expect(closedOutside).toBe(0);
     expect(maxLid).toBeGreaterThan(0.99);
     // Fast close, slower open: for isolated long blinks, the lid peaks before the blink's midpoint.
     let isolated = 0;

@@ -114,7 +114,7 @@ describe('UniformGrid equals the brute-force reference exactly (same slots, same
     expectSameAsReference(spread, grid, [3, 7.6, 1e12], rng);
     expect(grid.cellTotal).toBeLessThanOrEqual(Math.max(1024, 4 * 500));
     // Beyond the float range: the extent overflows to Infinity.
-    const extreme = makeWorld(rng, 50, (g) => [(g.next() - 0.5) * 3e308, (g.next() - 0.5) * 3e308]);
+    const extreme = makeWorld(rng, 50, (g) => [(g.next() - 0.5) * 1.5e308 * 2, (g.next() - 0.5) * 1.5e308 * 2]);
     expectSameAsReference(extreme, new UniformGrid(), [1e300, Infinity], rng);
     // Neighbours exactly on the radius are included by both (<=), in both axes and diagonals.
     const ring = new World(16);

@@ -1,0 +1,17 @@
+import { chromium } from 'playwright-core';
+import { serveDirectory, CHROMIUM_ARGS } from './tests/e2e/browser';
+const { server, url } = await serveDirectory('/tmp/p6/dist');
+const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', args: CHROMIUM_ARGS, headless: true });
+const ctx = await browser.newContext({ viewport: { width: 1280, height: 800 } });
+const page = await ctx.newPage();
+const errs: string[] = [];
+page.on('console', (m) => { if (m.type() === 'error') errs.push(m.text()); });
+page.on('pageerror', (e) => errs.push('pageerror ' + e.message));
+await page.goto(url + (process.argv[2] ?? ''), { waitUntil: 'load' });
+await page.waitForFunction(() => (window as any).__idleGaze !== undefined, undefined, { timeout: 30000 });
+await page.evaluate(() => (window as any).__idleGaze.ready);
+await page.waitForTimeout(1500);
+console.log('inputs', await page.locator('#panel [data-path]').count());
+await page.screenshot({ path: '/tmp/p6/shot.png' });
+console.log(errs);
+await browser.close(); server.close();

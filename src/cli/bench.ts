@@ -1,0 +1,269 @@
+/**
+ * `npm run bench [-- --workload perception|full|all] [--agents N[,N...]] [--json]`
+ *
+ * Prints, for 1,000, 10,000 and 100,000 agents (or the N given), the standard perception
+ * workload's median ms per step on the grid and for the O(n^2) reference (up to
+ * --reference-max agents), their ratio, and the full simulation's median ms per 60 Hz step, with
+ * heap used, heap growth over many steps and pairs per agent (so that the work is seen to be
+ * the same). With --json, one JSON object per line. Benchmarks, not tests: nothing here asserts.
+ *
+ * Timing: a warm-up, then --steps timed steps, each timed alone with performance.now; the median
+ * is reported (the machine is shared, so the minimum and the 90th percentile are printed too).
+ * Heap: process.memoryUsage().heapUsed after global.gc() (run with --expose-gc, as `npm run
+ * bench` does), before and after --heap-steps more steps.
+ */
+import { parseArgs, usageText, UsageError, type OptionSpec } from './cli-args';
+import { FullWorkload } from '../bench/full-workload';
+import { PerceptionWorkload } from '../bench/perception-workload';
+import { PAIR_CLASSES } from '../bench/pair-classification';
+
+const SPEC: Record<string, OptionSpec> = {
+  workload: { type: 'string', choices: ['perception', 'full', 'all'], describe: 'which workload to run (default all)' },
+  agents: { type: 'string', describe: 'agents (perception) or subjects (full): one number or a comma list, each 1..1000000 (default 1000,10000,100000)' },
+  json: { type: 'boolean', describe: 'one JSON object per line instead of a table' },
+  steps: { type: 'number', integer: true, min: 5, max: 100000, describe: 'timed steps per measurement (default 50 perception, 60 full)' },
+  warmup: { type: 'number', integer: true, min: 0, max: 100000, describe: 'untimed steps first (default 30 perception, 120 full)' },
+  'heap-steps': { type: 'number', integer: true, min: 0, max: 1000000, describe: 'further steps over which heap growth is measured (default 1000; 10000 for the issue\'s target)' },
+  'reference-max': { type: 'number', integer: true, min: 0, max: 100000, describe: 'largest N for the O(n^2) reference (default 10000)' },
+  'reference-steps': { type: 'number', integer: true, min: 1, max: 10000, describe: 'timed steps of the reference (default 10)' },
+  seed: { type: 'number', integer: true, min: 0, max: 4294967295, describe: 'seed (default 1)' },
+  scene: { type: 'string', describe: 'scene of the full workload (default street)' },
+  help: { type: 'boolean', describe: 'this text' },
+};
+
+interface Stats {
+  median: number;
+  min: number;
+  p90: number;
+}
+
+function stats(samples: number[]): Stats {
+  const s = samples.slice().sort((a, b) => a - b);
+  const at = (q: number) => s[Math.min(s.length - 1, Math.floor(q * s.length))]!;
+  const median = s.length % 2 === 1 ? s[(s.length - 1) / 2]! : (s[s.length / 2 - 1]! + s[s.length / 2]!) / 2;
+  return { median, min: s[0]!, p90: at(0.9) };
+}
+
+const gc = (globalThis as { gc?: () => void }).gc;
+
+function heapUsed(): number {
+  if (gc) {
+    gc();
+    gc();
+  }
+  return process.memoryUsage().heapUsed;
+}
+
+/** Times `steps` calls of `fn` one by one, in ms. */
+function time(steps: number, fn: () => void): number[] {
+  const out: number[] = [];
+  for (let i = 0; i < steps; i++) {
+    const t0 = performance.now();
+    fn();
+    out.push(performance.now() - t0);
+  }
+  return out;
+}
+
+const r3 = (v: number) => Math.round(v * 1000) / 1000;
+const mb = (b: number) => Math.round((b / 1048576) * 100) / 100;
+
+type Row = Record<string, string | number | boolean | null>;
+
+function runPerception(n: number, o: Options): Row {
+  const w = new PerceptionWorkload(n, o.seed);
+  let pairs = 0;
+  const step = () => {
+    w.move();
+    pairs = w.perceiveGrid();
+  };
+  for (let i = 0; i < o.warmup; i++) step();
+  // Whole step (motion, grid rebuild, all-pairs perception), and the parts alone.
+  const total = stats(time(o.steps, step));
+  const perception = stats(time(o.steps, () => { pairs = w.perceiveGrid(); }));
+  const rebuild = stats(time(o.steps, () => w.grid.rebuild(w.world)));
+  const gridPairs = pairs;
+  const gridCounts = w.counts.slice();
+  // The generic path any system uses: one grid query per agent, then classify.
+  for (let i = 0; i < 3; i++) w.perceiveIndex();
+  const query = stats(time(Math.max(5, Math.floor(o.steps / 5)), () => { pairs = w.perceiveIndex(); }));
+  const queryAgrees = pairs === gridPairs && sameCounts(w.counts, gridCounts);
+
+  let reference: Stats | null = null;
+  let referenceAgrees: boolean | null = null;
+  if (n <= o.referenceMax) {
+    w.perceiveReference();
+    let refPairs = 0;
+    reference = stats(time(o.referenceSteps, () => { refPairs = w.perceiveReference(); }));
+    referenceAgrees = refPairs === gridPairs && sameCounts(w.counts, gridCounts);
+  }
+
+  const heapBefore = heapUsed();
+  for (let i = 0; i < o.heapSteps; i++) step();
+  const heapAfter = heapUsed();
+  return {
+    workload: 'perception',
+    agents: n,
+    steps: o.steps,
+    msPerStepMedian: r3(total.median),
+    msPerStepMin: r3(total.min),
+    msPerStepP90: r3(total.p90),
+    perceptionMsMedian: r3(perception.median),
+    gridRebuildMsMedian: r3(rebuild.median),
+    gridQueryMsPerStepMedian: r3(query.median),
+    referenceMsPerStepMedian: reference ? r3(reference.median) : null,
+    referenceSteps: reference ? o.referenceSteps : null,
+    speedup: reference ? Math.round((reference.median / total.median) * 10) / 10 : null,
+    pairsPerAgent: Math.round((gridPairs / n) * 1000) / 1000,
+    referenceAgrees,
+    queryAgrees,
+    cellM: r3(w.grid.cellM),
+    heapUsedMB: mb(heapAfter),
+    heapSteps: o.heapSteps,
+    heapGrowthKB: Math.round((heapAfter - heapBefore) / 1024),
+  };
+}
+
+function sameCounts(a: Int32Array, b: Int32Array): boolean {
+  if (a.length !== b.length) return false;
+  for (let i = 0; i < a.length; i++) if (a[i] !== b[i]) return false;
+  return true;
+}
+
+function runFull(n: number, o: Options): Row {
+  const t0 = performance.now();
+  const w = new FullWorkload(n, o.seed, { scene: o.scene });
+  const buildMs = performance.now() - t0;
+  const step = () => w.step();
+  for (let i = 0; i < o.fullWarmup; i++) step();
+  const s = stats(time(o.fullSteps, step));
+  const pop = w.people();
+  const heapBefore = heapUsed();
+  for (let i = 0; i < o.heapSteps; i++) step();
+  const heapAfter = heapUsed();
+  return {
+    workload: 'full',
+    scene: w.scene,
+    agents: n,
+    people: pop.people,
+    subjects: pop.subjects,
+    entities: pop.entities,
+    steps: o.fullSteps,
+    msPerStepMedian: r3(s.median),
+    msPerStepMin: r3(s.min),
+    msPerStepP90: r3(s.p90),
+    usPerPersonMedian: pop.people > 0 ? r3((s.median * 1000) / pop.people) : null,
+    pairsPerAgent: null,
+    referenceMsPerStepMedian: null,
+    buildMs: Math.round(buildMs),
+    heapUsedMB: mb(heapAfter),
+    heapSteps: o.heapSteps,
+    heapGrowthKB: Math.round((heapAfter - heapBefore) / 1024),
+  };
+}
+
+interface Options {
+  workloads: ('perception' | 'full')[];
+  agents: number[];
+  json: boolean;
+  steps: number;
+  warmup: number;
+  fullSteps: number;
+  fullWarmup: number;
+  heapSteps: number;
+  referenceMax: number;
+  referenceSteps: number;
+  seed: number;
+  scene: string;
+}
+
+function parseAgents(raw: string | undefined): number[] {
+  if (raw === undefined) return [1000, 10000, 100000];
+  const parts = raw.split(',');
+  return parts.map((p) => {
+    const t = p.trim();
+    const v = t === '' ? NaN : Number(t);
+    if (!Number.isInteger(v) || v < 1 || v > 1000000) throw new UsageError(`--agents "${raw}": "${p}" is not a whole number from 1 to 1000000; expected N or N,N,...`);
+    return v;
+  });
+}
+
+function options(argv: string[]): Options | null {
+  const { options: o } = parseArgs(argv, SPEC);
+  if (o.help === true) return null;
+  const wl = (o.workload as string | undefined) ?? 'all';
+  return {
+    workloads: wl === 'all' ? ['perception', 'full'] : [wl as 'perception' | 'full'],
+    agents: parseAgents(o.agents as string | undefined),
+    json: o.json === true,
+    steps: (o.steps as number | undefined) ?? 50,
+    warmup: (o.warmup as number | undefined) ?? 30,
+    fullSteps: (o.steps as number | undefined) ?? 60,
+    fullWarmup: (o.warmup as number | undefined) ?? 120,
+    heapSteps: (o['heap-steps'] as number | undefined) ?? 1000,
+    referenceMax: (o['reference-max'] as number | undefined) ?? 10000,
+    referenceSteps: (o['reference-steps'] as number | undefined) ?? 10,
+    seed: (o.seed as number | undefined) ?? 1,
+    scene: (o.scene as string | undefined) ?? 'street',
+  };
+}
+
+const COLUMNS: [string, string][] = [
+  ['workload', 'workload'],
+  ['agents', 'N'],
+  ['people', 'people'],
+  ['msPerStepMedian', 'ms/step'],
+  ['msPerStepMin', 'min'],
+  ['msPerStepP90', 'p90'],
+  ['perceptionMsMedian', 'percept'],
+  ['gridQueryMsPerStepMedian', 'query-path'],
+  ['referenceMsPerStepMedian', 'O(n^2) ref'],
+  ['speedup', 'x faster'],
+  ['usPerPersonMedian', 'us/person'],
+  ['pairsPerAgent', 'pairs/agent'],
+  ['heapUsedMB', 'heap MB'],
+  ['heapGrowthKB', 'growth KB'],
+  ['heapSteps', 'over steps'],
+];
+
+function printTable(rows: Row[]): void {
+  const cells = rows.map((r) => COLUMNS.map(([k]) => (r[k] === null || r[k] === undefined ? '-' : String(r[k]))));
+  const widths = COLUMNS.map(([, h], i) => Math.max(h.length, ...cells.map((c) => c[i]!.length)));
+  const line = (vals: string[]) => vals.map((v, i) => (i === 0 ? v.padEnd(widths[i]!) : v.padStart(widths[i]!))).join('  ');
+  process.stdout.write(`${line(COLUMNS.map(([, h]) => h))}\n`);
+  for (const c of cells) process.stdout.write(`${line(c)}\n`);
+}
+
+function main(argv: string[]): number {
+  let o: Options | null;
+  try {
+    o = options(argv);
+  } catch (e) {
+    if (e instanceof UsageError) {
+      process.stderr.write(`bench: ${e.message}\n${usageText('npm run bench -- [options]', SPEC)}\n`);
+      return 2;
+    }
+    throw e;
+  }
+  if (!o) {
+    process.stdout.write(`${usageText('npm run bench -- [options]', SPEC)}\n`);
+    return 0;
+  }
+  if (!gc) process.stderr.write('bench: global.gc is not exposed (run with --expose-gc, as `npm run bench` does); heap figures include garbage\n');
+  const rows: Row[] = [];
+  for (const wl of o.workloads) {
+    for (const n of o.agents) {
+      if (!o.json) process.stderr.write(`bench: ${wl} N=${n} ...\n`);
+      const row = wl === 'perception' ? runPerception(n, o) : runFull(n, o);
+      rows.push(row);
+      if (o.json) process.stdout.write(`${JSON.stringify(row)}\n`);
+    }
+  }
+  if (!o.json) {
+    printTable(rows);
+    process.stdout.write(`\nperception: N agents at 0.1/m^2, 1.3 m/s, pairs within 7.6 m classified into ${PAIR_CLASSES} zone x view classes (blind cones dropped); ms/step = motion + grid rebuild + all-pairs kernel; query-path = the same via NeighbourIndex.query per agent; O(n^2) ref = BruteForceIndex (N <= ${o.referenceMax}).\nfull: Simulation of scene ${o.scene} with N subjects at 60 Hz; heap after global.gc().\n`);
+  }
+  return 0;
+}
+
+process.exitCode = main(process.argv.slice(2));

@@ -1,0 +1,35 @@
+import type { SimConfig } from '../sim/config/config-schema';
+import { getScene } from '../sim/scene/scene-registry';
+import { Simulation } from '../sim/simulation';
+import { computeStudy1 } from '../report/study1-report';
+import { computeTable1, type Table1Result } from '../report/table1-report';
+import { computeTable2, type Table2Result } from '../report/table2-report';
+import { TraceRecorder } from '../trace/trace-recorder';
+
+/** What one measured run gives the calibration: the two tables and whether Study 1's observations hold. */
+export interface RunMeasure {
+  seed: number;
+  table2: Table2Result;
+  table1: Table1Result;
+  study1Holds: boolean | null;
+}
+
+/**
+ * Runs one configuration headless for `seconds` (tracks off: only events are needed) and
+ * measures the tables from its trace, exactly as `npm run report` would. `onProgress` gets 0..1.
+ */
+export function measureRun(cfg: SimConfig, seconds: number, onProgress?: (f: number) => void): RunMeasure {
+  const c: SimConfig = { ...cfg, trace: { ...cfg.trace, tracks: false } };
+  const sim = new Simulation(c, getScene(c.scene));
+  const rec = new TraceRecorder(sim);
+  const steps = Math.round(seconds * c.stepHz);
+  const every = Math.max(1, Math.floor(steps / 50));
+  for (let i = 1; i <= steps; i++) {
+    sim.step();
+    if (onProgress && i % every === 0) onProgress(i / steps);
+  }
+  sim.finish();
+  const trace = rec.toTrace();
+  rec.dispose();
+  return { seed: c.seed, table2: computeTable2(trace), table1: computeTable1(trace), study1Holds: computeStudy1(trace).holds };
+}

@@ -1,0 +1,26 @@
+import { dcos, dsin } from '../math/det-math';
+import { Flag, GazeMode, type World } from '../world/world';
+
+/** How far ahead a non-subject looks, metres. */
+const AHEAD_M = 3;
+
+/**
+ * The simple gaze of everyone who is not a subject (config.crowd.ambientGaze = 'facing'): straight
+ * ahead along the body's facing, at a point AHEAD_M metres ahead at eye height, so the crowd's
+ * heads and eyes point somewhere plausible. Subjects are skipped (the idle-gaze behaviour writes
+ * theirs); with 'model' the gaze engineer's system handles non-subjects instead.
+ */
+export function applyFacingGaze(world: World): void {
+  const { flags, posX, posY, bodyYaw, lookH } = world;
+  const need = Flag.active | Flag.person;
+  for (let i = 0; i < world.count; i++) {
+    const f = flags[i]!;
+    if ((f & need) !== need || (f & Flag.subject) !== 0) continue;
+    const yaw = bodyYaw[i]!;
+    world.gazeMode[i] = GazeMode.ahead;
+    world.gazeTarget[i] = -1;
+    world.gazePointX[i] = posX[i]! + AHEAD_M * dcos(yaw);
+    world.gazePointY[i] = posY[i]! + AHEAD_M * dsin(yaw);
+    world.gazePointH[i] = lookH[i]!;
+  }
+}

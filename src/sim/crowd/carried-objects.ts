@@ -1,0 +1,32 @@
+import { dcos, dsin } from '../math/det-math';
+import { Kind } from '../world/entity-kind';
+import { Flag, type World } from '../world/world';
+import { CrowdAgents, Posture, Role } from './crowd-agents';
+
+/**
+ * Carried objects follow their owner (`World.owner`): a phone is held in front of the chest (0.25 m
+ * ahead of the body centre, seated lower), a bag hangs at the right side (0.3 m). Both stay inside
+ * the owner's intimate zone (< 0.45 m), so the owner's own object is present there all the time,
+ * as in Table 1. Positions are set after everyone moved, every step; velocity and the far-side flag copy the owner's.
+ */
+export function followOwners(world: World, agents: CrowdAgents): void {
+  const { posX, posY, bodyYaw } = world;
+  for (let i = 0; i < world.count; i++) {
+    if (agents.role[i] !== Role.carried || agents.uid[i] !== world.uid[i] || !world.isActive(i)) continue;
+    const o = world.owner[i]!;
+    if (o < 0 || !world.isActive(o)) continue;
+    const yaw = bodyYaw[o]!, c = dcos(yaw), s = dsin(yaw);
+    const sit = agents.posture[o] === Posture.sit;
+    // Offsets in the owner's frame: forward f, left l.
+    const phone = world.kind[i] === Kind.phone;
+    const f = phone ? 0.25 : 0.0, l = phone ? -0.05 : -0.3;
+    posX[i] = posX[o]! + f * c - l * s;
+    posY[i] = posY[o]! + f * s + l * c;
+    bodyYaw[i] = yaw;
+    // On the far side exactly when its owner is.
+    world.flags[i] = (world.flags[i]! & ~Flag.farSide) | (world.flags[o]! & Flag.farSide);
+    world.velX[i] = world.velX[o]!; world.velY[i] = world.velY[o]!;
+    if (phone) { world.lookH[i] = sit ? 0.8 : 1.1; world.height[i] = world.lookH[i]! + 0.05; }
+    else { world.lookH[i] = sit ? 0.3 : 0.45; world.height[i] = world.lookH[i]! + 0.15; }
+  }
+}

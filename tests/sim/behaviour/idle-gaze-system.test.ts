@@ -1,0 +1,283 @@
+import { describe, expect, it } from 'vitest';
+import { configWith } from '../../../src/sim/config/defaults';
+import type { GazeEvent, SimEvent } from '../../../src/sim/events/gaze-event';
+import { GazeMode } from '../../../src/sim/world/world';
+import { addObject, addPerson, gazeEvents, harness, type GazeHarness } from './gaze-test-world';
+
+/** A street: a walking subject (female) heading +x, shops along its left, people and a car coming toward it. */
+function street(patch: unknown = {}, sceneExtra: Record<string, unknown> = {}): { h: GazeHarness; s: number } {
+  const h = harness('walking', patch, sceneExtra);
+  const w = h.ctx.world;
+  const s = addPerson(w, 0, 0, { subject: true, vx: 1.3, gender: 'female' });
+  for (let i = 0; i < 10; i++) addObject(w, 'shop', i * 4, 3);
+  for (let i = 0; i < 6; i++) addObject(w, 'lamp', 2 + i * 6, -1.5);
+  for (let i = 0; i < 6; i++) addPerson(w, 6 + i * 5, i % 2 === 0 ? 1 : -0.8, { vx: -1.2, yaw: Math.PI, gender: i % 2 === 0 ? 'male' : 'female' });
+  addObject(w, 'car', 40, -4, { vx: -8 });
+  return { h, s };
+}
+const ends = (ev: SimEvent[]) => gazeEvents(ev).filter((e) => e.type === 'gaze-end').map((e) => e.gaze);
+const starts = (ev: SimEvent[]) => gazeEvents(ev).filter((e) => e.type === 'gaze-start').map((e) => e.gaze);
+
+describe('IdleGazeSystem: the paper\'s idle-gaze behaviour for every subject', () => {
+  it('every gaze-start has one gaze-end with the same id, fields filled, in time order, back to back at most', () => {
+    const { h } = street({ seed: 3, profiles: { personality: { extrovert: { personLookScale: 1 }, introvert: { personLookScale: 1 } } } });
+    h.run(25);
+    h.finish();
+    const st = starts(h.events);
+    const en = ends(h.events);
+    expect(st.length).toBeGreaterThan(10);
+    expect(en.map((g) => g.id)).toEqual(st.map((g) => g.id));
+    const table = configWith({}).walking.table;
+    for (let i = 0; i < en.length; i++) {
+      const g = en[i]!;
+      expect(g.situation).toBe('walking');
+      expect(g.end).toBeGreaterThanOrEqual(g.start);
+      expect(g.endCause).not.toBeNull();
+      if (i > 0) expect(g.start).toBeGreaterThanOrEqual(en[i - 1]!.end);
+      expect(g.targetPoint).toHaveLength(3);
+      if (g.direction === 'entity') {
+        expect(g.targetId).not.toBeNull();
+        expect(g.targetKind).not.toBeNull();
+        expect(g.zone).not.toBeNull();
+        expect([1, 2, 3]).toContain(g.area);
+        expect(g.distanceM).toBeGreaterThanOrEqual(0);
+        expect(typeof g.bearingDeg).toBe('number');
+        if (g.reason === 'choice') {
+          expect(g.choiceP).toBeGreaterThan(0);
+          expect(g.choiceP).toBeLessThanOrEqual(1);
+          expect(g.lookP).toBe(table[g.targetType as keyof typeof table].look);
+        }
+        const row = table[g.targetType as keyof typeof table];
+        expect(g.plannedS).toBeGreaterThanOrEqual(row.minS);
+        expect(g.plannedS).toBeLessThanOrEqual(row.maxS);
+        if (g.endCause === 'elapsed') expect(g.end - g.start).toBeCloseTo(g.plannedS, 9);
+      } else {
+        expect(g.targetId).toBeNull();
+        expect(g.reason).toBe('fallback');
+        expect(g.targetType).toBe(g.direction);
+      }
+    }
+    const types = new Set(en.map((g) => g.targetType));
+    expect(types.has('shops')).toBe(true);
+    expect(types.has('ground')).toBe(true);
+  });
+
+  it('bearing is from the body facing in degrees, positive to the left; distance in metres', () => {
+    const h = harness('waiting', { waiting: { table: { social: { object: { look: 1 } } } } });
+    const w = h.ctx.world;
+    addPerson(w, 0, 0, { subject: true, yaw: Math.PI / 2 }); // facing +y
+    addObject(w, 'lamp', -2, 2); // 45 degrees to its left
+    h.run(1.1);
+    const g = starts(h.events)[0]!;
+    expect(g.targetType).toBe('social.object');
+    expect(g.bearingDeg).toBeCloseTo(45, 6);
+    expect(g.distanceM).toBeCloseTo(Math.SQRT2 * 2, 12);
+    expect(g.choiceP).toBe(1);
+    expect(g.farSide).toBe(false);
+  });
+
+  it('decisions run at the situation\'s update frequency, staggered per agent (waiting 1 Hz, walking 4 Hz)', () => {
+    for (const [situation, hz] of [['waiting', 1], ['walking', 4]] as const) {
+      const h = harness(situation, { seed: 9 });
+      const w = h.ctx.world;
+      const a = addPerson(w, 0, 0, { subject: true });
+      const b = addPerson(w, 50, 0, { subject: true });
+      h.run(8);
+      const phase = (slot: number) => {
+        const d = h.gaze.inspect(h.ctx, slot)!.decisions.map((x) => x.time);
+        expect(d.length).toBeGreaterThan(1);
+        for (let i = 1; i < d.length; i++) {
+          const k = (d[i]! - d[0]!) * hz;
+          expect(Math.abs(k - Math.round(k))).toBeLessThan(1e-6); // whole ticks apart
+        }
+        return d[0]! % (1 / hz);
+      };
+      expect(phase(a)).not.toBeCloseTo(phase(b), 3); // different phases
+    }
+  });
+
+  it('a gaze whose target despawns ends as lost at that step; its subject then rests', () => {
+    const h = harness('waiting', { waiting: { table: { social: { object: { look: 1, minS: 30, maxS: 30, avgS: 30 } } } } });
+    const w = h.ctx.world;
+    const s = addPerson(w, 0, 0, { subject: true });
+    const lamp = addObject(w, 'lamp', 2, 0);
+    h.run(2);
+    expect(w.gazeMode[s]).toBe(GazeMode.entity);
+    w.remove(lamp);
+    h.step();
+    const e = ends(h.events);
+    expect(e).toHaveLength(1);
+    expect(e[0]!.endCause).toBe('lost');
+    expect(e[0]!.end).toBeCloseTo(h.ctx.time, 12);
+    expect(w.gazeTarget[s]).toBe(-1);
+  });
+
+  it('a gaze whose target leaves the perception range ends as lost', () => {
+    const h = harness('waiting', { waiting: { table: { extra: { person: { look: 1, minS: 30, maxS: 30, avgS: 30 } } } }, watchfulness: { enabled: false } });
+    const w = h.ctx.world;
+    addPerson(w, 0, 0, { subject: true });
+    addPerson(w, 20, 0, { vx: 3 }); // walks out of the 25 m range after about 1.7 s
+    h.run(4);
+    const e = ends(h.events);
+    expect(e[0]!.endCause).toBe('lost');
+    expect(e[0]!.end).toBeGreaterThan(1.5);
+    expect(e[0]!.end).toBeLessThan(2.1);
+  });
+
+  it('a subject that despawns ends its gaze (subject-left) and reports its exposure', () => {
+    const h = harness('waiting', { seed: 4 });
+    const w = h.ctx.world;
+    const s = addPerson(w, 0, 0, { subject: true });
+    addObject(w, 'lamp', 2, 0);
+    h.run(3);
+    w.remove(s);
+    h.step();
+    const e = ends(h.events);
+    expect(e[e.length - 1]!.endCause).toBe('subject-left');
+    const exp = h.events.filter((x) => x.type === 'exposure');
+    expect(exp).toHaveLength(1);
+    h.finish();
+    expect(h.events.filter((x) => x.type === 'exposure')).toHaveLength(1);
+  });
+
+  it('exposure: seconds per decision-table type of every perceived entity, summed over ticks', () => {
+    const h = harness('waiting', { seed: 6 });
+    const w = h.ctx.world;
+    addPerson(w, 0, 0, { subject: true });
+    addObject(w, 'lamp', 2, 0); // social.object
+    addObject(w, 'bin', 0, 2); // social.object (peripheral)
+    addPerson(w, 5, 0); // public.person
+    addPerson(w, -3, 0); // behind in the blind cone, not seen: never counted
+    h.run(10);
+    h.finish();
+    const e = h.events.find((x) => x.type === 'exposure');
+    if (e?.type !== 'exposure') throw new Error('no exposure event');
+    // 1 Hz ticks: 10 s give 10 ticks (the first at the agent's phase), each adding 1 s per entity.
+    expect(e.exposureS['social.object']).toBe(20);
+    expect(e.exposureS['public.person']).toBe(10);
+    expect(e.exposureS['social.person']).toBe(0);
+    expect(Object.keys(e.exposureS)).toHaveLength(10);
+    const run = ends(h.events);
+    expect(run[run.length - 1]!.endCause).toBe('run-end');
+  });
+
+  it('the gaze point is refreshed every step: a moving target is tracked at its look height', () => {
+    const h = harness('waiting', { waiting: { table: { social: { person: { look: 1, minS: 10, maxS: 10, avgS: 10 } } } }, watchfulness: { enabled: false } });
+    const w = h.ctx.world;
+    const s = addPerson(w, 0, 0, { subject: true });
+    const p = addPerson(w, 3, -1, { vx: 0, vy: 0.5 });
+    h.run(1.5);
+    expect(w.gazeTarget[s]).toBe(p);
+    for (let k = 0; k < 10; k++) {
+      h.step();
+      expect(w.gazePointX[s]).toBe(w.posX[p]);
+      expect(w.gazePointY[s]).toBe(w.posY[p]);
+      expect(w.gazePointH[s]).toBe(w.lookH[p]);
+    }
+  });
+
+  it('the other-side gaze points at the scene\'s farSideY when it has one', () => {
+    const { h, s } = street({ seed: 1, watchfulness: { enabled: false }, walking: { fallback: { weights: { ground: 0, ahead: 0, left: 0, right: 0, otherSide: 1 }, groundOnDecline: 0 }, table: { sameGender: { look: 0 }, oppositeGender: { look: 0 }, shops: { look: 0 }, cars: { look: 0 }, other: { look: 0 } } } }, { farSideY: -9 });
+    h.run(3);
+    const g = starts(h.events);
+    expect(g.length).toBeGreaterThan(0);
+    for (const x of g) {
+      expect(x.direction).toBe('otherSide');
+      expect(x.farSide).toBe(true);
+      expect(x.targetPoint[1]).toBe(-9);
+    }
+    expect(h.ctx.world.gazePointY[s]).toBe(-9);
+  });
+
+  it('behaviour none: no gaze at all (mode none, no gaze events), exposure still reported', () => {
+    const { h, s } = street({ behaviour: 'none' });
+    h.run(10);
+    h.finish();
+    expect(gazeEvents(h.events)).toEqual([]);
+    expect(h.ctx.world.gazeMode[s]).toBe(GazeMode.none);
+    expect(h.events.filter((e) => e.type === 'exposure')).toHaveLength(1);
+  });
+
+  it('behaviour random: random entities or random directions (up included), uniform 0.1-3 s', () => {
+    const { h } = street({ behaviour: 'random', seed: 2 });
+    const eyeH = h.ctx.world.lookH[0]!;
+    h.run(120);
+    const g = ends(h.events);
+    expect(g.some((x) => x.direction === 'random' && x.targetPoint[2] > eyeH)).toBe(true);
+    expect(g.some((x) => x.direction === 'entity')).toBe(true);
+    for (const x of g) {
+      expect(x.plannedS).toBeGreaterThanOrEqual(0.1);
+      expect(x.plannedS).toBeLessThanOrEqual(3);
+    }
+  });
+
+  it('ambient gaze model: other people run the model too, without events', () => {
+    const h = harness('walking', { crowd: { ambientGaze: 'model' } });
+    const w = h.ctx.world;
+    const other = addPerson(w, 0, 0, { vx: 1 });
+    addObject(w, 'shop', 3, 2);
+    h.run(5);
+    expect(gazeEvents(h.events)).toEqual([]);
+    expect(w.gazeMode[other]).not.toBe(GazeMode.none);
+    expect(h.gaze.inspect(h.ctx, other)!.role).toBe('ambient');
+    const off = harness('walking', {});
+    const o2 = addPerson(off.ctx.world, 0, 0, { vx: 1 });
+    off.run(5);
+    expect(off.ctx.world.gazeMode[o2]).toBe(GazeMode.none);
+  });
+
+  it('a live switch to behaviour none ends open gazes (run-end) and stops gazing', () => {
+    const { h, s } = street({ seed: 5 });
+    h.run(5);
+    h.ctx.config = configWith({ seed: 5, behaviour: 'none' });
+    h.gaze.onConfig(h.ctx);
+    const st = starts(h.events).length;
+    const en = ends(h.events);
+    expect(en).toHaveLength(st);
+    expect(en[en.length - 1]!.endCause).toBe('run-end');
+    h.run(3);
+    expect(starts(h.events)).toHaveLength(st);
+    expect(h.ctx.world.gazeMode[s]).toBe(GazeMode.none);
+  });
+
+  it('inspect() reports profile, gaze, potential targets, memory and decisions without consuming a draw', () => {
+    const a = street({ seed: 8 });
+    const b = street({ seed: 8 });
+    let last: ReturnType<typeof b.h.gaze.inspect> = null;
+    a.h.run(15);
+    b.h.run(15, (hh) => {
+      last = hh.gaze.inspect(hh.ctx, b.s);
+    });
+    expect(b.h.events).toEqual(a.h.events);
+    const r = b.h.gaze.inspect(b.h.ctx, b.s)!;
+    expect(last).not.toBeNull();
+    expect(r.role).toBe('subject');
+    expect(['extrovert', 'introvert']).toContain(r.profile.personality);
+    expect(r.targets.length).toBeGreaterThan(0);
+    const pot = r.targets.filter((t) => t.potential && !t.remembered);
+    const sum = pot.reduce((acc, t) => acc + t.choiceP, 0);
+    if (pot.length > 0) expect(sum).toBeCloseTo(1, 9);
+    expect(r.decisions.length).toBeGreaterThan(0);
+    expect(r.decisions.length).toBeLessThanOrEqual(10);
+    expect(r.memory.every((m) => m.until > b.h.ctx.time)).toBe(true);
+    if (r.gaze) expect(r.remainingS).toBeCloseTo(Math.max(0, r.gaze.end - b.h.ctx.time), 12);
+    expect(b.h.gaze.inspect(b.h.ctx, 999)).toBeNull();
+  });
+
+  it('slots reused by a new subject start fresh (new uid, new profile stream)', () => {
+    const h = harness('waiting', { seed: 3 });
+    const w = h.ctx.world;
+    const s = addPerson(w, 0, 0, { subject: true });
+    addObject(w, 'lamp', 2, 0);
+    h.run(3);
+    w.remove(s);
+    const s2 = addPerson(w, 0, 0, { subject: true }, h.ctx.time);
+    expect(s2).toBe(s);
+    h.run(3);
+    const r = h.gaze.inspect(h.ctx, s2)!;
+    expect(r.uid).toBe(w.uid[s2]);
+    expect(r.decisions.every((d) => d.time > 3)).toBe(true);
+    const g = gazeEvents(h.events).map((e) => e.gaze as GazeEvent);
+    expect(g.some((x) => x.agent === w.uid[s2])).toBe(true);
+  });
+});

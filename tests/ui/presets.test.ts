@@ -1,0 +1,51 @@
+import { describe, expect, it } from 'vitest';
+import paperJson from '../../data/paper/table2.json';
+import table1 from '../../data/paper/table1.json';
+import { defaultConfig, mergeConfig } from '../../src/sim/config/defaults';
+import { validateConfig } from '../../src/sim/config/validate-config';
+import { calibratedPatch, calibratedPatches, presetPatch } from '../../src/ui/presets';
+
+describe('presets (data/presets/*.json overlaid on the defaults)', () => {
+  it('every preset gives a valid configuration', () => {
+    for (const name of ['paper', 'none', 'random'] as const) {
+      const r = validateConfig(mergeConfig(defaultConfig(), presetPatch(name, 'street')));
+      expect(r.ok, name).toBe(true);
+    }
+  });
+
+  it("the paper preset holds the paper's numbers as printed (Tables 1 and 2)", () => {
+    const cfg = mergeConfig(defaultConfig(), presetPatch('paper', 'street'));
+    for (const row of paperJson.rows.filter((r) => ['sameGender', 'oppositeGender', 'shops', 'cars'].includes(r.row))) {
+      const t = cfg.walking.table[row.row as 'cars'];
+      expect([t.choice, t.minS, t.maxS, t.avgS], row.row).toEqual([row.share, row.minS, row.maxS, row.avgS]);
+    }
+    expect(cfg.walking.fallback.weights.ground).toBe(0.25);
+    expect(cfg.walking.fallback.weights.otherSide).toBe(0.16);
+    for (const c of table1.cells) {
+      const t = cfg.waiting.table[c.zone as 'social'][c.type as 'person'];
+      expect(t.look, `${c.zone}.${c.type}`).toBe(c.share);
+      if (c.avgDurationS !== null) expect(t.avgS).toBe(c.avgDurationS);
+    }
+    expect(cfg.walking.durationDistribution).toBe('uniform');
+  });
+
+  it('the baselines switch the behaviour only', () => {
+    expect(presetPatch('none', 'street')).toEqual({ behaviour: 'none' });
+    expect(presetPatch('random', 'street')).toEqual({ behaviour: 'random' });
+  });
+
+  it('calibrated: the config part of a calibration file, metadata left out; none for an uncalibrated scene', () => {
+    expect(calibratedPatch({ config: { walking: { table: { cars: { look: 0.4 } } } }, distance: 0.02, command: 'npm run calibrate' })).toEqual({ walking: { table: { cars: { look: 0.4 } } } });
+    expect(calibratedPatch({ walking: { updateHz: 5 }, fit: { distance: 0.1 } })).toEqual({ walking: { updateHz: 5 } });
+    expect(calibratedPatch({ fit: 1 })).toBeNull();
+    expect(presetPatch('calibrated', 'street', calibratedPatches({ '../../data/calibrated/street.json': { config: { memory: { spanS: 4 } } } }))).toEqual({ behaviour: 'model', memory: { spanS: 4 } });
+    expect(presetPatch('calibrated', 'busstop', {})).toBeNull();
+  });
+
+  it('the shipped calibration files (if any) give valid configurations', () => {
+    for (const [scene, patch] of Object.entries(calibratedPatches())) {
+      const r = validateConfig(mergeConfig(defaultConfig(), { ...patch, scene }));
+      expect(r.ok, scene).toBe(true);
+    }
+  });
+});

@@ -1,0 +1,42 @@
+import { describe, expect, it } from 'vitest';
+import { RunningStats, streetRowOf } from '../../src/ui/running-stats';
+import { gazeRecord } from '../io/trace-fixture';
+
+describe('running statistics for the live chart', () => {
+  it('street: gaze-time shares per Table 2 row, beside Table 2 renormalised without the camera', () => {
+    const s = new RunningStats('walking');
+    s.addGaze(gazeRecord({ id: 0, agent: 1, start: 0, end: 3, direction: 'ground' }));
+    s.addGaze(gazeRecord({ id: 1, agent: 1, start: 3, end: 4, direction: 'entity', targetType: 'cars' }));
+    s.addGaze(gazeRecord({ id: 2, agent: 1, start: 4, end: 6, direction: 'entity', targetType: 'cars' }));
+    const rows = new Map(s.rows().map((r) => [r.key, r]));
+    expect(rows.get('ground')!.share).toBeCloseTo(0.5, 12);
+    expect(rows.get('cars')!.share).toBeCloseTo(0.5, 12);
+    expect(rows.get('cars')!.meanS).toBeCloseTo(1.5, 12);
+    expect(rows.get('cars')!.count).toBe(2);
+    expect(rows.get('shops')!.share).toBe(0);
+    expect(rows.get('shops')!.meanS).toBeNull();
+    expect(rows.get('cars')!.paperShare).toBeCloseTo(0.09 / 0.93, 12);
+    expect(rows.get('ground')!.paperMeanS).toBe(1.5);
+    expect(s.gazes).toBe(3);
+  });
+
+  it('street rows: far-side entities count as other side; ahead/left/right/random as unknown', () => {
+    expect(streetRowOf({ direction: 'entity', targetType: 'shops', farSide: true })).toBe('otherSide');
+    expect(streetRowOf({ direction: 'entity', targetType: 'shops', farSide: false })).toBe('shops');
+    expect(streetRowOf({ direction: 'otherSide', targetType: 'otherSide', farSide: false })).toBe('otherSide');
+    for (const d of ['ahead', 'left', 'right', 'random'] as const) expect(streetRowOf({ direction: d, targetType: d, farSide: false })).toBe('unknown');
+  });
+
+  it('bus stop: looked share = gaze time / presence time per zone and type (Table 1)', () => {
+    const s = new RunningStats('waiting');
+    s.addGaze(gazeRecord({ id: 0, agent: 1, start: 0, end: 2, situation: 'waiting', direction: 'entity', targetType: 'social.person' }));
+    s.add({ type: 'exposure', agent: 1, time: 10, exposureS: { 'social.person': 8 } });
+    const row = s.rows().find((r) => r.key === 'social.person')!;
+    expect(row.share).toBeCloseTo(0.25, 12);
+    expect(row.paperShare).toBe(0.47);
+    expect(row.paperMeanS).toBe(22.6);
+    expect(s.rows().find((r) => r.key === 'public.object')!.share).toBeNull();
+    s.reset('walking');
+    expect(s.gazes).toBe(0);
+  });
+});

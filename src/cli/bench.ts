@@ -54,16 +54,24 @@ function heapUsed(): number {
   return process.memoryUsage().heapUsed;
 }
 
-/** Times `steps` calls of `fn` one by one, in ms. */
+/**
+ * Times `steps` calls of `fn` one by one, in wall-clock ms. Also keeps the process CPU time
+ * (user + system) per call over the whole loop in `lastCpuMsPerCall`: on a shared machine the
+ * wall clock includes time the process waited for a core, the CPU time does not.
+ */
 function time(steps: number, fn: () => void): number[] {
-  const out: number[] = [];
+  const out: number[] = new Array<number>(steps);
+  const c0 = process.cpuUsage();
   for (let i = 0; i < steps; i++) {
     const t0 = performance.now();
     fn();
-    out.push(performance.now() - t0);
+    out[i] = performance.now() - t0;
   }
+  const c = process.cpuUsage(c0);
+  lastCpuMsPerCall = (c.user + c.system) / 1000 / steps;
   return out;
 }
+let lastCpuMsPerCall = 0;
 
 const r3 = (v: number) => Math.round(v * 1000) / 1000;
 const mb = (b: number) => Math.round((b / 1048576) * 100) / 100;
@@ -80,6 +88,7 @@ function runPerception(n: number, o: Options): Row {
   for (let i = 0; i < o.warmup; i++) step();
   // Whole step (motion, grid rebuild, all-pairs perception), and the parts alone.
   const total = stats(time(o.steps, step));
+  const totalCpu = lastCpuMsPerCall;
   const perception = stats(time(o.steps, () => { pairs = w.perceiveGrid(); }));
   const rebuild = stats(time(o.steps, () => w.grid.rebuild(w.world)));
   const gridPairs = pairs;
@@ -91,10 +100,12 @@ function runPerception(n: number, o: Options): Row {
 
   let reference: Stats | null = null;
   let referenceAgrees: boolean | null = null;
+  let referenceCpu = 0;
   if (n <= o.referenceMax) {
     w.perceiveReference();
     let refPairs = 0;
     reference = stats(time(o.referenceSteps, () => { refPairs = w.perceiveReference(); }));
+    referenceCpu = lastCpuMsPerCall;
     referenceAgrees = refPairs === gridPairs && sameCounts(w.counts, gridCounts);
   }
 
@@ -108,10 +119,12 @@ function runPerception(n: number, o: Options): Row {
     msPerStepMedian: r3(total.median),
     msPerStepMin: r3(total.min),
     msPerStepP90: r3(total.p90),
+    cpuMsPerStepMean: r3(totalCpu),
     perceptionMsMedian: r3(perception.median),
     gridRebuildMsMedian: r3(rebuild.median),
     gridQueryMsPerStepMedian: r3(query.median),
     referenceMsPerStepMedian: reference ? r3(reference.median) : null,
+    referenceCpuMsPerStepMean: reference ? r3(referenceCpu) : null,
     referenceSteps: reference ? o.referenceSteps : null,
     speedup: reference ? Math.round((reference.median / total.median) * 10) / 10 : null,
     pairsPerAgent: Math.round((gridPairs / n) * 1000) / 1000,
@@ -137,6 +150,7 @@ function runFull(n: number, o: Options): Row {
   const step = () => w.step();
   for (let i = 0; i < o.fullWarmup; i++) step();
   const s = stats(time(o.fullSteps, step));
+  const cpu = lastCpuMsPerCall;
   const pop = w.people();
   const heapBefore = heapUsed();
   for (let i = 0; i < o.heapSteps; i++) step();
@@ -152,6 +166,7 @@ function runFull(n: number, o: Options): Row {
     msPerStepMedian: r3(s.median),
     msPerStepMin: r3(s.min),
     msPerStepP90: r3(s.p90),
+    cpuMsPerStepMean: r3(cpu),
     usPerPersonMedian: pop.people > 0 ? r3((s.median * 1000) / pop.people) : null,
     pairsPerAgent: null,
     referenceMsPerStepMedian: null,
@@ -215,6 +230,7 @@ const COLUMNS: [string, string][] = [
   ['msPerStepMedian', 'ms/step'],
   ['msPerStepMin', 'min'],
   ['msPerStepP90', 'p90'],
+  ['cpuMsPerStepMean', 'cpu ms'],
   ['perceptionMsMedian', 'percept'],
   ['gridQueryMsPerStepMedian', 'query-path'],
   ['referenceMsPerStepMedian', 'O(n^2) ref'],
@@ -261,7 +277,7 @@ function main(argv: string[]): number {
   }
   if (!o.json) {
     printTable(rows);
-    process.stdout.write(`\nperception: N agents at 0.1/m^2, 1.3 m/s, pairs within 7.6 m classified into ${PAIR_CLASSES} zone x view classes (blind cones dropped); ms/step = motion + grid rebuild + all-pairs kernel; query-path = the same via NeighbourIndex.query per agent; O(n^2) ref = BruteForceIndex (N <= ${o.referenceMax}).\nfull: Simulation of scene ${o.scene} with N subjects at 60 Hz; heap after global.gc().\n`);
+    process.stdout.write(`\nperception: N agents at 0.1/m^2, 1.3 m/s, pairs within 7.6 m classified into ${PAIR_CLASSES} zone x view classes (blind cones dropped); ms/step = motion + grid rebuild + all-pairs kernel; query-path = the same via NeighbourIndex.query per agent; O(n^2) ref = BruteForceIndex (N <= ${o.referenceMax}).\nfull: Simulation of scene ${o.scene} with N subjects at 60 Hz. cpu ms = process CPU time per step (mean), immune to waiting for a core on a shared machine; heap after global.gc().\n`);
   }
   return 0;
 }

@@ -17,6 +17,7 @@ import { configWith, mergeConfig } from '../sim/config/defaults';
 import { sceneNames } from '../sim/scene/scene-registry';
 import { busstopDistance, busstopPatch, busstopStart, streetDistance, streetPatch, streetStart, updateBusstop, updateStreet } from '../report/calibration';
 import { poolTable1, poolTable2 } from '../report/pool-results';
+import { poolSources } from '../report/street-sources';
 import { AtomicFile } from './atomic-file';
 import { parseArgs, UsageError, usageText, type OptionSpec } from './cli-args';
 import type { RunMeasure } from './measure-run';
@@ -87,6 +88,8 @@ async function main(argv: string[]): Promise<number> {
     const workers = (o.workers as number | undefined) ?? Math.min(2, availableParallelism());
     const root = join(dirname(fileURLToPath(import.meta.url)), '..', '..');
     out = new AtomicFile(join(root, 'data', 'calibrated', `${scene}.json`));
+    const file0 = out;
+    for (const sig of ['SIGINT', 'SIGTERM'] as const) process.once(sig, () => { file0.abort(); process.exit(130); });
     const base = configWith({ scene, ...(subjects !== undefined ? { crowd: { subjects } } : {}) });
     let cfg: SimConfig = scene === 'street' ? streetStart(base) : busstopStart(base);
     pool = new MeasurePool(workers);
@@ -108,10 +111,12 @@ async function main(argv: string[]): Promise<number> {
       const ms = await measure(cfg, `calibrate ${scene} ${it}/${iterations}`);
       const fit = summarise(scene, ms);
       history.push({ iteration: it, distance: fit.distance });
-      process.stderr.write(`calibrate: iteration ${it}: distance ${fit.distance.toFixed(4)}${fit.tvd !== undefined ? `, TVD ${fit.tvd.toFixed(4)}` : ''}${fit.cellsWithin5pp !== undefined ? `, cells within 5 pp ${fit.cellsWithin5pp}, max ${fit.maxShareDiffPp?.toFixed(1)} pp` : ''}\n`);
+      const detail = fit.shares ? ` [${Object.entries(fit.shares).map(([k, v]) => `${k} ${(v * 100).toFixed(1)}`).join(', ')}; dur ${Object.entries(fit.meanDurationRelDiff ?? {}).map(([k, v]) => `${k} ${v === null ? '-' : (v * 100).toFixed(0)}%`).join(' ')}]` : '';
+      process.stderr.write(`calibrate: iteration ${it}: distance ${fit.distance.toFixed(4)}${fit.tvd !== undefined ? `, TVD ${fit.tvd.toFixed(4)}` : ''}${fit.cellsWithin5pp !== undefined ? `, cells within 5 pp ${fit.cellsWithin5pp}, max ${fit.maxShareDiffPp?.toFixed(1)} pp` : ''}${detail}\n`);
+      if (scene === 'street') process.stderr.write(`  inputs: ${JSON.stringify(streetPatch(cfg))}\n`);
       if (!best || fit.distance < best.fit.distance) best = { cfg, fit, iteration: it };
       if (it === iterations) break;
-      cfg = scene === 'street' ? updateStreet(cfg, poolTable2(ms.map((m) => m.table2))) : updateBusstop(cfg, poolTable1(ms.map((m) => m.table1)));
+      cfg = scene === 'street' ? updateStreet(cfg, poolTable2(ms.map((m) => m.table2)), poolSources(ms.map((m) => m.sources))) : updateBusstop(cfg, poolTable1(ms.map((m) => m.table1)));
     }
     const bestCfg = best!.cfg;
     const baselines: Record<string, Fit> = {};

@@ -5,6 +5,7 @@ import { computeStudy1 } from '../report/study1-report';
 import { computeTable1, type Table1Result } from '../report/table1-report';
 import { computeTable2, type Table2Result } from '../report/table2-report';
 import { TraceRecorder } from '../trace/trace-recorder';
+import { computeStreetSources, type StreetSources } from '../report/street-sources';
 
 /** What one measured run gives the calibration: the two tables and whether Study 1's observations hold. */
 export interface RunMeasure {
@@ -12,6 +13,7 @@ export interface RunMeasure {
   table2: Table2Result;
   table1: Table1Result;
   study1Holds: boolean | null;
+  sources: StreetSources;
 }
 
 /**
@@ -31,5 +33,5 @@ export function measureRun(cfg: SimConfig, seconds: number, onProgress?: (f: num
   sim.finish();
   const trace = rec.toTrace();
   rec.dispose();
-  return { seed: c.seed, table2: computeTable2(trace), table1: computeTable1(trace), study1Holds: computeStudy1(trace).holds };
+  return { seed: c.seed, table2: computeTable2(trace), table1: computeTable1(trace), study1Holds: computeStudy1(trace).holds, sources: computeStreetSources(trace) };
 }

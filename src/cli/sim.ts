@@ -50,6 +50,7 @@ function main(argv: string[]): number {
     const format = (o.format as string | undefined) ?? 'json';
     out = new AtomicFile(o.out as string);
     const file = out;
+    for (const sig of ['SIGINT', 'SIGTERM'] as const) process.once(sig, () => { file.abort(); process.exit(130); });
     const t0 = Date.now();
     const sim = new Simulation(cfg, scene);
     const rec = new TraceRecorder(sim, format === 'ndjson' ? { sink: (s) => file.write(s) } : {});

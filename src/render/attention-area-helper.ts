@@ -3,6 +3,7 @@ import { DEG } from '../sim/math/det-math';
 import { overlaySlots, type OverlayFrame, type OverlayHelper, type OverlayMode } from './overlay-helper';
 import { createAttentionAreaMaterial } from './attention-area-material';
 import { SectorInstances } from './sector-instances';
+import { OVERLAY_BASE_H } from './layout-view';
 
 const NO_COLOR: readonly [number, number, number] = [1, 1, 1];
 
@@ -21,7 +22,7 @@ export class AttentionAreaHelper implements OverlayHelper {
   constructor() {
     this.object.name = this.name;
     this.material = createAttentionAreaMaterial(0.3);
-    this.discs = new SectorInstances('attention-areas', this.material, this.object, 0.025, 2);
+    this.discs = new SectorInstances('attention-areas', this.material, this.object, OVERLAY_BASE_H + 0.005, 2);
   }
 
   update(frame: OverlayFrame): void {

@@ -4,6 +4,7 @@ import { overlaySlots, type OverlayFrame, type OverlayHelper, type OverlayMode }
 import { Palette, linearRgb } from './palette';
 import { SectorInstances } from './sector-instances';
 import { createSectorMaterial } from './sector-material';
+import { OVERLAY_BASE_H } from './layout-view';
 
 const SOCIAL = linearRgb(Palette.blindSocial);
 const PUBLIC = linearRgb(Palette.blindPublic);
@@ -22,7 +23,7 @@ export class BlindConeHelper implements OverlayHelper {
 
   constructor() {
     this.object.name = this.name;
-    this.cones = new SectorInstances('blind-cones', createSectorMaterial(0.38), this.object, 0.04, 5);
+    this.cones = new SectorInstances('blind-cones', createSectorMaterial(0.38), this.object, OVERLAY_BASE_H + 0.02, 5);
   }
 
   update(frame: OverlayFrame): void {

@@ -3,6 +3,7 @@ import { Flag, GazeMode, type World } from '../sim/world/world';
 import { writeYawPitchMatrix } from './coords';
 import { InstancedPool } from './instanced-pool';
 import { Palette } from './palette';
+import { OVERLAY_BASE_H } from './layout-view';
 
 /**
  * A ring on the ground around every entity a subject is looking at (gazeMode entity), sized to
@@ -33,7 +34,7 @@ export class GazeTargetHighlight {
         const t = world.gazeTarget[i]!;
         if (t < 0 || t >= world.count || !world.isActive(t)) continue;
         const r = Math.max(world.radius[t]!, world.halfLength[t]!, world.halfWidth[t]!, 0.2) + 0.1;
-        writeYawPitchMatrix(m, n * 16, world.posX[t]!, 0.05, -world.posY[t]!, 0, 0, r, 1, r);
+        writeYawPitchMatrix(m, n * 16, world.posX[t]!, OVERLAY_BASE_H + 0.03, -world.posY[t]!, 0, 0, r, 1, r);
         n++;
       }
     }

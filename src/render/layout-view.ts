@@ -8,8 +8,10 @@ export interface TileOrigins {
   origin(t: number, out: { x: number; y: number }): void;
 }
 
-/** Heights of the ground layers, metres (the kerb raises the sidewalks). */
-const KERB_H = 0.12;
+/** Height of the sidewalks' top above the road, metres (the kerb). */
+export const KERB_H = 0.12;
+/** Height above which flat overlays are drawn, so they lie on top of the sidewalks, metres. */
+export const OVERLAY_BASE_H = KERB_H + 0.01;
 
 /**
  * The static ground of a scene from its JSON layout: ground, road with lane and edge markings,

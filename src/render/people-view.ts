@@ -1,3 +1,4 @@
+import { OVERLAY_BASE_H } from './layout-view';
 import { Group, MeshBasicMaterial, MeshLambertMaterial, RingGeometry } from 'three';
 import { Gender } from '../sim/world/entity-kind';
 import { Flag, type World } from '../sim/world/world';
@@ -176,7 +177,7 @@ export class PeopleView {
         lidsC[nL * 3 + 2] = skin[2] * 0.92;
         nL++;
       }
-      if (f & Flag.subject) writeYawPitchMatrix(markers, nMk++ * 16, x, 0.015, z, 0, 0, s, 1, s);
+      if (f & Flag.subject) writeYawPitchMatrix(markers, nMk++ * 16, x, OVERLAY_BASE_H, z, 0, 0, s, 1, s);
     }
     this.legsF.commit(nLF);
     this.headF.commit(nF);

@@ -3,6 +3,7 @@ import { writeYawPitchMatrix } from './coords';
 import { InstancedPool } from './instanced-pool';
 import { overlaySlots, type OverlayFrame, type OverlayHelper, type OverlayMode } from './overlay-helper';
 import { Palette, linearRgb } from './palette';
+import { OVERLAY_BASE_H } from './layout-view';
 
 const AREA_COLORS = [linearRgb(Palette.area1), linearRgb(Palette.area1), linearRgb(Palette.area2), linearRgb(Palette.area3)];
 /** At most this many subjects are inspected per frame in `all` mode (inspection is not free). */
@@ -45,7 +46,7 @@ export class PotentialTargetHelper implements OverlayHelper {
         const t = marks[j]!.slot;
         if (t < 0 || t >= w.count || !w.isActive(t)) continue;
         const r = Math.max(w.radius[t]!, w.halfLength[t]!, w.halfWidth[t]!, 0.2) + 0.18;
-        writeYawPitchMatrix(m, n * 16, w.posX[t]!, 0.06, -w.posY[t]!, 0, 0, r, 1, r);
+        writeYawPitchMatrix(m, n * 16, w.posX[t]!, OVERLAY_BASE_H + 0.035, -w.posY[t]!, 0, 0, r, 1, r);
         const c = AREA_COLORS[marks[j]!.area] ?? AREA_COLORS[3]!;
         col[n * 3] = c[0];
         col[n * 3 + 1] = c[1];

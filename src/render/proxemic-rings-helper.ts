@@ -3,6 +3,7 @@ import { overlaySlots, type OverlayFrame, type OverlayHelper, type OverlayMode }
 import { Palette, linearRgb } from './palette';
 import { SectorInstances } from './sector-instances';
 import { createSectorMaterial } from './sector-material';
+import { OVERLAY_BASE_H } from './layout-view';
 
 const ZONE_COLORS = Palette.zones.map(linearRgb);
 /** Width of each drawn ring, metres. */
@@ -21,7 +22,7 @@ export class ProxemicRingsHelper implements OverlayHelper {
 
   constructor() {
     this.object.name = this.name;
-    this.rings = new SectorInstances('proxemic-rings', createSectorMaterial(0.75), this.object, 0.045, 6);
+    this.rings = new SectorInstances('proxemic-rings', createSectorMaterial(0.75), this.object, OVERLAY_BASE_H + 0.025, 6);
   }
 
   update(frame: OverlayFrame): void {

@@ -1,6 +1,7 @@
 import { Mesh, MeshBasicMaterial, RingGeometry } from 'three';
 import type { World } from '../sim/world/world';
 import { Palette } from './palette';
+import { OVERLAY_BASE_H } from './layout-view';
 
 /** A bright ring under the selected person (one mesh, moved each frame). */
 export class SelectionMarker {
@@ -22,7 +23,7 @@ export class SelectionMarker {
       return;
     }
     this.object.visible = true;
-    this.object.position.set(world.posX[slot]!, 0.14, -world.posY[slot]!);
+    this.object.position.set(world.posX[slot]!, OVERLAY_BASE_H + 0.04, -world.posY[slot]!);
   }
 
   dispose(): void {

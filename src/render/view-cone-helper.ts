@@ -4,6 +4,7 @@ import { overlaySlots, type OverlayFrame, type OverlayHelper, type OverlayMode }
 import { Palette, linearRgb } from './palette';
 import { SectorInstances } from './sector-instances';
 import { createSectorMaterial } from './sector-material';
+import { OVERLAY_BASE_H } from './layout-view';
 
 const CENTRAL = linearRgb(Palette.viewCentral);
 const PERIPHERAL = linearRgb(Palette.viewPeripheral);
@@ -22,8 +23,8 @@ export class ViewConeHelper implements OverlayHelper {
 
   constructor() {
     this.object.name = this.name;
-    this.peripheral = new SectorInstances('view-peripheral', createSectorMaterial(0.16), this.object, 0.03, 3);
-    this.central = new SectorInstances('view-central', createSectorMaterial(0.26), this.object, 0.035, 4);
+    this.peripheral = new SectorInstances('view-peripheral', createSectorMaterial(0.16), this.object, OVERLAY_BASE_H + 0.01, 3);
+    this.central = new SectorInstances('view-central', createSectorMaterial(0.26), this.object, OVERLAY_BASE_H + 0.015, 4);
   }
 
   update(frame: OverlayFrame): void {

@@ -126,6 +126,11 @@ export function updateStreet(cfg: SimConfig, t2: Table2Result, src: StreetSource
   }
   normaliseMax(w, WALK_FALLBACKS);
   for (const d of WALK_FALLBACKS) if (want.fallback[d] <= 0) w[d] = 0;
+  // Declined looks avert to the ground first (paper, Study 2, observation 2): that chance also
+  // feeds the Ground row, so it follows the ground factor, but stays at least 0.5 (ground remains
+  // the first choice of aversion).
+  const fg = factor(want.fallback.ground, src.fallback.ground / tot, rate);
+  c.walking.fallback.groundOnDecline = r4(clamp(c.walking.fallback.groundOnDecline * fg, 0.5, 1));
   // Durations: scale the draw's average toward the paper's, within what the triangular draw can reach.
   for (const cat of ['sameGender', 'oppositeGender', 'shops', 'cars'] as const) {
     const row = t2.rows.find((x) => x.row === cat)!;
@@ -140,7 +145,10 @@ export function updateStreet(cfg: SimConfig, t2: Table2Result, src: StreetSource
   if (g.meanDurationS !== null && pg.avgS !== null && g.durationsCounted >= 5) {
     const d = c.walking.fallback.durations.ground;
     const [lo, hi] = triangularAvgRange(d.minS, d.maxS);
-    d.avgS = r4(clamp(d.avgS * (pg.avgS / g.meanDurationS) ** rate, lo, hi));
+    const next = clamp(d.avgS * (pg.avgS / g.meanDurationS) ** rate, lo, hi);
+    // At the draw's limit, ground gazes are too short because watchfulness cuts them: cut less often.
+    if (next >= hi - 1e-9 && g.meanDurationS < pg.avgS) c.watchfulness.interruptProbability = r4(clamp(c.watchfulness.interruptProbability * (g.meanDurationS / pg.avgS) ** (2 * rate), 0.02, 1));
+    d.avgS = r4(next);
   }
   return c;
 }
@@ -161,7 +169,14 @@ export function streetPatch(cfg: SimConfig): Record<string, unknown> {
   const t = cfg.walking.table;
   const table: Record<string, unknown> = {};
   for (const cat of WALK_CATEGORIES) table[cat] = { choice: r4(t[cat].choice), look: r4(t[cat].look), minS: t[cat].minS, maxS: t[cat].maxS, avgS: r4(t[cat].avgS) };
-  return { watchfulness: { minGazeS: cfg.watchfulness.minGazeS }, walking: { durationDistribution: cfg.walking.durationDistribution, table, fallback: { weights: cloneJson(cfg.walking.fallback.weights), durations: { ground: cloneJson(cfg.walking.fallback.durations.ground) } } } };
+  return {
+    watchfulness: { minGazeS: cfg.watchfulness.minGazeS, interruptProbability: cfg.watchfulness.interruptProbability },
+    walking: {
+      durationDistribution: cfg.walking.durationDistribution,
+      table,
+      fallback: { weights: cloneJson(cfg.walking.fallback.weights), groundOnDecline: cfg.walking.fallback.groundOnDecline, durations: { ground: cloneJson(cfg.walking.fallback.durations.ground) } },
+    },
+  };
 }
 
 /** The bus stop's starting point: the defaults (look = Table 1's %, equal choices). */

@@ -10,6 +10,7 @@ import type { SimConfig } from '../../src/sim/config/config-schema';
 import { defaultConfig } from '../../src/sim/config/defaults';
 import type { Trace } from '../../src/trace/trace-format';
 import { serializeTrace } from '../../src/trace/trace-io';
+import type { Page } from 'playwright-core';
 import { serveDirectory, startBrowser, type E2EBrowser } from './browser';
 
 /**
@@ -43,6 +44,8 @@ describe('the same seed and configuration give a byte-identical trace in node an
   let b: E2EBrowser;
   let fixture: { server: Server; url: string };
   const nodeTraces = new Map<string, string>();
+  /** One app page for every case (restarted per case): opening a page costs seconds of software WebGL. */
+  let appPage: Page | null = null;
 
   beforeAll(async () => {
     // The core bundled for the browser, on its own page.
@@ -83,7 +86,8 @@ describe('the same seed and configuration give a byte-identical trace in node an
     });
 
     it(`the app in Chromium gives the same trace as npm run sim: ${c.name}`, async () => {
-      const page = await b.open('?paused=1');
+      appPage ??= await b.open('?paused=1');
+      const page = appPage;
       const trace = await page.evaluate(
         ({ cfg, seconds }) => {
           const app = window.__idleGaze!.app!;
@@ -109,7 +113,6 @@ describe('the same seed and configuration give a byte-identical trace in node an
       }
       expect(sha(text)).toBe(sha(node));
       expect(b.consoleErrors(page)).toEqual([]);
-      await page.close();
     });
 
     it(`the core bundled for the browser, run and serialised in Chromium, gives the same bytes: ${c.name}`, async () => {

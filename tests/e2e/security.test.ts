@@ -38,12 +38,16 @@ function parseCsp(text: string): Map<string, string[]> {
   return m;
 }
 
+let b: E2EBrowser;
+/** One app page (bus stop) shared by the CSP and import tests: opening a page costs seconds of software WebGL. */
+let page: Page;
+beforeAll(async () => {
+  b = await startBrowser();
+  page = await b.open('?scene=busstop&subjects=3');
+}, 120_000);
+afterAll(async () => b?.close());
+
 describe('the page is protected by a Content Security Policy', () => {
-  let b: E2EBrowser;
-  beforeAll(async () => {
-    b = await startBrowser();
-  });
-  afterAll(async () => b?.close());
 
   it('serves a policy whose script-src forbids inline script and eval', async () => {
     const res = await fetch(b.baseUrl);
@@ -64,8 +68,12 @@ describe('the page is protected by a Content Security Policy', () => {
     expect(readFileSync(resolve(ROOT, 'index.html'), 'utf8')).toContain(policy!);
   });
 
+  it('runs the app itself without any policy violation', async () => {
+    await page.waitForFunction(() => (window.__idleGaze!.stats().time as number) > 0.5, undefined, { timeout: 30_000 });
+    expect(b.consoleErrors(page).filter((e) => /Content Security Policy/i.test(e))).toEqual([]);
+  });
+
   it('blocks an injected inline script, and eval and new Function in same-origin script', async () => {
-    const page = await b.open();
     // A same-origin script (allowed by 'self') that tries eval and new Function: CSP must refuse both.
     await page.route('**/__csp-probe.js', (r) =>
       r.fulfill({
@@ -92,27 +100,13 @@ describe('the page is protected by a Content Security Policy', () => {
     expect(ran.probe?.timer).not.toBe('ran');
     expect(violations.some((v) => v.startsWith('script-src') && v.endsWith('inline'))).toBe(true);
     expect(violations.some((v) => v.endsWith('eval'))).toBe(true);
-    await page.close();
-  });
-
-  it('runs the app itself without any policy violation', async () => {
-    const page = await b.open();
-    await page.waitForTimeout(1000);
-    expect(b.consoleErrors(page).filter((e) => /Content Security Policy/i.test(e))).toEqual([]);
-    expect(await page.evaluate(() => window.__idleGaze!.stats().time as number)).toBeGreaterThan(0);
-    await page.close();
   });
 });
 
 describe('names and labels from imported files are shown as text, never as markup', () => {
-  let b: E2EBrowser;
-  let page: Page;
   beforeAll(async () => {
-    b = await startBrowser();
-    page = await b.open('?scene=busstop');
     await page.waitForSelector('#import-config-input', { state: 'attached', timeout: 30_000 });
   });
-  afterAll(async () => b?.close());
 
   async function importMessage(): Promise<string> {
     await page.waitForFunction(() => { const m = document.getElementById('import-message'); return m !== null && !m.hidden && (m.textContent ?? '') !== ''; }, undefined, { timeout: 10_000 });
@@ -123,17 +117,21 @@ describe('names and labels from imported files are shown as text, never as marku
     const cfg = defaultConfig() as unknown as Record<string, unknown>;
     cfg.scene = MARKUP;
     (cfg.memory as Record<string, unknown>).spanS = MARKUP;
+    const before = await page.evaluate(() => JSON.stringify(window.__idleGaze!.app!.config));
     await page.setInputFiles('#import-config-input', { name: 'evil-config.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(cfg)) });
     const text = await importMessage();
-    expect(text).toContain('<img src=x');
+    expect(text).toContain('scene: got "<img src=x');
+    expect(text).toContain('memory.spanS: got "<img src=x');
     expect(await injectedElements(page)).toBe(0);
     expect(await page.title()).not.toBe('pwned');
+    // Refused: the running configuration is the one before the import.
+    expect(await page.evaluate(() => JSON.stringify(window.__idleGaze!.app!.config))).toBe(before);
   });
 
   it('a file whose name is markup: the message names it as text', async () => {
-    await page.setInputFiles('#import-config-input', { name: `${MARKUP}.json`, mimeType: 'application/json', buffer: Buffer.from('{"version": 1,,') });
+    await page.setInputFiles('#import-config-input', { name: `${MARKUP}.json`, mimeType: 'application/json', buffer: Buffer.alloc(0) });
     const text = await importMessage();
-    expect(text).toMatch(/not valid JSON|malformed/i);
+    expect(text).toContain(`'${MARKUP}.json' is empty`);
     expect(await injectedElements(page)).toBe(0);
   });
 
@@ -146,8 +144,10 @@ describe('names and labels from imported files are shown as text, never as marku
     for (const g of trace.gazes) g.targetType = MARKUP;
     expect(validateTrace(trace).ok).toBe(true);
     await page.setInputFiles('#import-trace-input', { name: `${MARKUP}.json`, mimeType: 'application/json', buffer: Buffer.from(serializeTrace(trace)) });
-    // Let the replay render its timeline and labels.
-    await page.waitForTimeout(1500);
+    // The replay runs, its timeline labelled with the file's name (as text).
+    await page.waitForFunction(() => document.querySelector('.replaying') !== null, undefined, { timeout: 15_000 });
+    await page.waitForTimeout(500);
+    expect(await page.evaluate(() => document.body.textContent ?? '')).toContain(`${'<img src=x'}`);
     expect(await injectedElements(page)).toBe(0);
     expect(await page.title()).not.toBe('pwned');
   });
@@ -164,12 +164,6 @@ describe('names and labels from imported files are shown as text, never as marku
 });
 
 describe('a crash in the simulation loop shows a message and keeps the last good state and the trace', () => {
-  let b: E2EBrowser;
-  beforeAll(async () => {
-    b = await startBrowser();
-  });
-  afterAll(async () => b?.close());
-
   /** SHA-256 of every typed array of the page's world (in the page, Web Crypto). */
   async function worldDigest(page: Page): Promise<string> {
     return page.evaluate(async () => {
@@ -191,7 +185,7 @@ describe('a crash in the simulation loop shows a message and keeps the last good
   it('stops on an exception inside a step, says so, keeps the world as it was and exports the trace so far', async () => {
     const page = await b.open('?scene=busstop&subjects=3');
     // Let it run a little, then pause to know the last good state exactly.
-    await page.waitForFunction(() => (window.__idleGaze!.stats().time as number) > 2, undefined, { timeout: 30_000 });
+    await page.waitForFunction(() => (window.__idleGaze!.stats().time as number) > 0.5, undefined, { timeout: 60_000 });
     await page.evaluate(() => window.__idleGaze!.app!.setPaused(true));
     const before = await worldDigest(page);
     const goodTime = await page.evaluate(() => window.__idleGaze!.app!.sim.time);
@@ -217,8 +211,8 @@ describe('a crash in the simulation loop shows a message and keeps the last good
     expect(await page.evaluate(() => window.__idleGaze!.framesDrawn())).toBeGreaterThan(after.frames); // the view still draws the kept state
     // The trace so far can be exported from the message, and is a valid trace up to the last good step.
     const [download] = await Promise.all([
-      page.waitForEvent('download', { timeout: 10_000 }),
-      page.getByRole('button', { name: /export trace/i }).first().click(),
+      page.waitForEvent('download', { timeout: 60_000 }),
+      page.locator('#message').getByRole('button', { name: /export trace/i }).click({ timeout: 60_000 }),
     ]);
     const path = await download.path();
     const trace = JSON.parse(readFileSync(path!, 'utf8')) as unknown;

@@ -5,7 +5,26 @@ import { paperTable2 } from '../../src/report/paper-tables';
 import { poolTable2 } from '../../src/report/pool-results';
 import { computeTable1 } from '../../src/report/table1-report';
 import { computeTable2, type Table2Result } from '../../src/report/table2-report';
+import { desiredStreetTimes } from '../../src/report/calibration';
+import { emptySources, type StreetSources } from '../../src/report/street-sources';
 import { gaze, syntheticTrace } from '../trace/synthetic-trace';
+
+/** Sources whose rows produce exactly `shares` (far-side shops at 40% of shops, pickets 30% far). */
+function sourcesFor(shares: Record<string, number>): StreetSources {
+  const s = emptySources();
+  s.near.sameGender = shares.sameGender!;
+  s.near.oppositeGender = shares.oppositeGender!;
+  s.near.shops = shares.shops!;
+  s.far.shops = shares.shops! * (0.4 / 0.6);
+  s.near.cars = shares.cars!;
+  s.near.other = shares.unknown! / 2;
+  s.far.other = (shares.unknown! / 2) * (0.3 / 0.7);
+  s.fallback.ground = shares.ground!;
+  s.fallback.ahead = shares.unknown! / 2;
+  s.fallback.otherSide = Math.max(0, shares.otherSide! - s.far.shops - s.far.other);
+  s.totalS = Object.values(s.near).reduce((a, b) => a + b, 0) + Object.values(s.far).reduce((a, b) => a + b, 0) + Object.values(s.fallback).reduce((a, b) => a + b, 0);
+  return s;
+}
 
 /** A Table 2 result with the given shares and mean durations (rows otherwise empty). */
 function t2With(shares: Record<string, number>, means: Record<string, number> = {}): Table2Result {
@@ -32,7 +51,7 @@ describe('calibration update rules', () => {
     expect(start.watchfulness.minGazeS).toBe(0.5);
     const paper = Object.fromEntries(paperTable2().map((p) => [p.row, p.share]));
     const measured = { ...paper, ground: paper.ground! / 2, otherSide: paper.otherSide! * 1.5, cars: paper.cars! / 2 };
-    const next = updateStreet(start, t2With(measured));
+    const next = updateStreet(start, t2With(measured), sourcesFor(measured));
     const w0 = start.walking.fallback.weights;
     const w1 = next.walking.fallback.weights;
     expect(w1.ground / w1.ahead).toBeGreaterThan(w0.ground / w0.ahead);
@@ -48,7 +67,7 @@ describe('calibration update rules', () => {
   it('street: mean durations too short raise the draw average, within the triangular range', () => {
     const start = streetStart(configWith({ scene: 'street' }));
     const paper = Object.fromEntries(paperTable2().map((p) => [p.row, p.share]));
-    const next = updateStreet(start, t2With(paper, { sameGender: 0.5, ground: 1.0 }));
+    const next = updateStreet(start, t2With(paper, { sameGender: 0.5, ground: 1.0 }), sourcesFor(paper));
     expect(next.walking.table.sameGender.avgS).toBeGreaterThan(start.walking.table.sameGender.avgS);
     const g = next.walking.fallback.durations.ground;
     expect(g.avgS).toBeGreaterThan(1.5);
@@ -58,8 +77,30 @@ describe('calibration update rules', () => {
   it('street: an exact outcome changes nothing but rounding', () => {
     const start = streetStart(configWith({ scene: 'street' }));
     const paper = Object.fromEntries(paperTable2().map((p) => [p.row, p.share]));
-    const next = updateStreet(start, t2With(paper));
+    const next = updateStreet(start, t2With(paper), sourcesFor(paper));
     expect(next.walking.fallback.weights.ground / next.walking.fallback.weights.ahead).toBeCloseTo(start.walking.fallback.weights.ground / start.walking.fallback.weights.ahead, 3);
+  });
+
+  it('street: desired times keep each category\'s far/near ratio and give Other Side\'s rest to the fallback', () => {
+    const paper = Object.fromEntries(paperTable2().map((p) => [p.row, p.share]));
+    const want = desiredStreetTimes(sourcesFor(paper));
+    expect(want.category.shops).toBeCloseTo(paper.shops! / 0.6, 9);
+    expect(want.category.sameGender).toBeCloseTo(paper.sameGender!, 9);
+    expect(want.fallback.ground).toBeCloseTo(paper.ground!, 9);
+    const otherSide = want.category.shops * 0.4 + want.category.other * 0.3 + want.fallback.otherSide;
+    expect(otherSide).toBeCloseTo(paper.otherSide!, 9);
+    const unknown = want.category.other * 0.7 + want.fallback.ahead + want.fallback.left + want.fallback.right;
+    expect(unknown).toBeCloseTo(paper.unknown!, 9);
+  });
+
+  it('street: when far-side shops alone overfill Other Side (infeasible), far pickets and the otherSide fallback drop to 0', () => {
+    const paper = Object.fromEntries(paperTable2().map((p) => [p.row, p.share]));
+    const s = sourcesFor(paper);
+    s.far.shops = s.near.shops * 1.5;
+    const want = desiredStreetTimes(s);
+    expect(want.fallback.otherSide).toBe(0);
+    expect(want.category.shops * 0.6).toBeGreaterThan(paper.otherSide!);
+    expect(want.category.other).toBe(0);
   });
 
   it('bus stop: look rises where the share is too low, 0 where the paper has 0, durations scale', () => {

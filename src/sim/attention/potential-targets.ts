@@ -5,6 +5,14 @@ import { dcos, dsin } from '../math/det-math';
 import type { World } from '../world/world';
 import { attentionArea } from './attention-areas';
 
+// Local bindings of the per-pair functions (tsx, used by the CLI, turns cross-module calls into getters).
+const zoneOfL = zoneOf;
+const sensedL = sensedSocially;
+const viewOfL = viewClassOf;
+const areaOfL = attentionArea;
+const ZONE_INTIMATE = Zone.intimate;
+const ZONE_NONE = Zone.none;
+
 /**
  * Everything one subject perceives at one behaviour tick, in ascending slot order, as reusable
  * typed arrays (structure of arrays; grows, never shrinks, so steady state allocates nothing).
@@ -145,11 +153,11 @@ export function perceive(world: World, subject: number, neighbours: NeighbourBuf
     const distM = Math.sqrt(dx * dx + dy * dy);
     const own = world.owner[e] === subject;
     // Cheapest first: the zone (a distance compare); beyond range nothing is perceived.
-    const zone = own ? Zone.intimate : zoneOf(distM, p.social);
-    if (zone === Zone.none) continue;
-    const sensed = own || sensedSocially(zone, dx, dy, distM, fx, fy, p.social);
-    const view = viewClassOf(dx, dy, distM, hx, hy, p.visual);
-    const area = attentionArea(sensed, view);
+    const zone = own ? ZONE_INTIMATE : zoneOfL(distM, p.social);
+    if (zone === ZONE_NONE) continue;
+    const sensed = own || sensedL(zone, dx, dy, distM, fx, fy, p.social);
+    const view = viewOfL(dx, dy, distM, hx, hy, p.visual);
+    const area = areaOfL(sensed, view);
     if (area === 0) continue;
     // Closing speed: minus the rate of change of distance, from the relative velocity.
     const closing = distM > 0 ? -(dx * (world.velX[e]! - svx) + dy * (world.velY[e]! - svy)) / distM : 0;

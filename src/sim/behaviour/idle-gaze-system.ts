@@ -19,6 +19,11 @@ import { Flag, GAZE_MODE_NAMES, GazeMode, type World } from '../world/world';
 import { DecisionLog } from './decision-log';
 import type { GazeInspection } from './gaze-inspection';
 
+// Local copies of the shared constants: hot loops read them without cross-module bindings
+// (which tsx, used by the CLI, compiles to getters).
+const FL = { ...Flag };
+const GM = { ...GazeMode };
+
 /** Agent roles: a subject (events, exposure) or an ambient person (config.crowd.ambientGaze 'model': no events). */
 const Role = { none: 0, subject: 1, ambient: 2 } as const;
 /** Decision-table types per agent kept for exposure (the waiting table has 10, walking 5). */
@@ -35,9 +40,9 @@ const NO_TYPE = 255;
  * choice probability (profile biases, memory excluded), look at it with its look probability and
  * a drawn duration, else fall back to a relative direction. During a gaze, watchfulness may cut it
  * for a newcomer. Every step: a gaze whose duration elapsed ends (at its planned end time), a gaze
- * whose target despawned or left the perception range ends as 'lost', and the gaze point is
- * refreshed so that moving targets are tracked. Between the end of a gaze and the next tick the
- * eyes hold the last point (CADIA Populus steering semantics); observers see no gaze in that gap.
+ * whose target despawned or left the perception range ends as 'lost', and the next gaze is decided
+ * at once from a fresh perception, so that a subject's gaze time has no gaps; the gaze point is
+ * refreshed so that moving targets are tracked.
  *
  * Baselines: config.behaviour 'none' (no gaze at all) and 'random' (a uniformly random perceived
  * entity or a random direction, up included, for uniform(randomGaze.minS, maxS) seconds).
@@ -158,7 +163,7 @@ export class IdleGazeSystem implements SimSystem {
     const n = Math.max(w.count, this.highSlot);
     for (let s = 0; s < n; s++) {
       const f = w.flags[s]!;
-      const live = (f & Flag.active) !== 0 && ((f & Flag.subject) !== 0 || (this.ambient && (f & Flag.person) !== 0));
+      const live = (f & FL.active) !== 0 && ((f & FL.subject) !== 0 || (this.ambient && (f & FL.person) !== 0));
       if (this.sUid[s] !== 0 && (this.sUid[s] !== w.uid[s] || !live)) this.release(ctx, s, 'subject-left');
       if (!live) continue;
       if (this.sUid[s] === 0) this.initAgent(ctx, s);
@@ -211,7 +216,7 @@ export class IdleGazeSystem implements SimSystem {
     const w = ctx.world;
     const uid = w.uid[s]!;
     this.sUid[s] = uid;
-    this.role[s] = w.has(s, Flag.subject) ? Role.subject : Role.ambient;
+    this.role[s] = w.has(s, FL.subject) ? Role.subject : Role.ambient;
     // Streams are created once per agent and kept (rng-streams.ts).
     const prof = ctx.rng.stream(`agent:${uid}:profile`);
     const p = drawProfile(prof, ctx.config.profiles);
@@ -241,22 +246,29 @@ export class IdleGazeSystem implements SimSystem {
 
   /** No gaze: mode none, looking level straight ahead. */
   private rest(w: World, s: number): void {
-    w.gazeMode[s] = GazeMode.none;
+    w.gazeMode[s] = GM.none;
     w.gazeTarget[s] = -1;
     this.refreshPoint(w, s);
   }
 
   private stepAgent(ctx: SimContext, s: number): void {
     const w = ctx.world;
+    let ended = false;
     if (this.behaviour === 'none') {
-      w.gazeMode[s] = GazeMode.none;
+      w.gazeMode[s] = GM.none;
       w.gazeTarget[s] = -1;
     } else {
       // A gaze whose planned duration has elapsed ends at its planned end time.
-      if (this.open[s] === 1 && ctx.time >= w.gazeEnd[s]!) this.endGaze(ctx, s, 'elapsed', w.gazeEnd[s]!);
+      if (this.open[s] === 1 && ctx.time >= w.gazeEnd[s]!) {
+        this.endGaze(ctx, s, 'elapsed', w.gazeEnd[s]!);
+        ended = true;
+      }
       // A tracked target that despawned or left the perception range is lost.
-      if (w.gazeMode[s] === GazeMode.entity && !this.targetInRange(w, s)) {
-        if (this.open[s] === 1) this.endGaze(ctx, s, 'lost', ctx.time);
+      if (w.gazeMode[s] === GM.entity && !this.targetInRange(w, s)) {
+        if (this.open[s] === 1) {
+          this.endGaze(ctx, s, 'lost', ctx.time);
+          ended = true;
+        }
         this.rest(w, s);
       }
     }
@@ -265,6 +277,10 @@ export class IdleGazeSystem implements SimSystem {
       if (next <= ctx.time) next = ctx.time + this.intervalS;
       this.nextTick[s] = next;
       this.tick(ctx, s);
+    } else if (ended) {
+      // The next gaze follows at once (no gap in the subject's gaze time), from a fresh perception.
+      this.perceiveInto(ctx, s, this.set, this.neighbours);
+      this.decide(ctx, s);
     }
     this.refreshPoint(w, s);
   }
@@ -303,16 +319,18 @@ export class IdleGazeSystem implements SimSystem {
       const b = s * MAX_TYPES;
       for (let i = 0; i < set.count; i++) this.exposure[b + set.type[i]!]! += this.intervalS;
     }
-    if (this.behaviour === 'model') {
-      if (this.open[s] === 1) this.watchTick(ctx, s);
-      if (this.open[s] === 0) this.decideModel(ctx, s);
-    } else if (this.behaviour === 'random') {
-      if (this.open[s] === 1 && ctx.world.gazeMode[s] === GazeMode.entity && set.indexOf(this.tgtSlot[s]!, this.tgtUid[s]!) < 0) {
-        this.endGaze(ctx, s, 'lost', ctx.time);
-      }
-      if (this.open[s] === 0) this.decideRandom(ctx, s);
+    if (this.behaviour === 'model' && this.open[s] === 1) this.watchTick(ctx, s);
+    else if (this.behaviour === 'random' && this.open[s] === 1 && ctx.world.gazeMode[s] === GM.entity && set.indexOf(this.tgtSlot[s]!, this.tgtUid[s]!) < 0) {
+      this.endGaze(ctx, s, 'lost', ctx.time);
     }
+    if (this.open[s] === 0) this.decide(ctx, s);
     this.storePerceived(s);
+  }
+
+  /** A new gaze from the current PerceivedSet, by the configured behaviour (nothing for 'none'). */
+  private decide(ctx: SimContext, s: number): void {
+    if (this.behaviour === 'model') this.decideModel(ctx, s);
+    else if (this.behaviour === 'random') this.decideRandom(ctx, s);
   }
 
   /** During a gaze: the target is lost if no longer perceived; a newcomer may interrupt (watchfulness). */
@@ -321,7 +339,7 @@ export class IdleGazeSystem implements SimSystem {
     const set = this.set;
     let area = DIRECTION_AREA;
     let zone = DIRECTION_ZONE;
-    if (w.gazeMode[s] === GazeMode.entity) {
+    if (w.gazeMode[s] === GM.entity) {
       const i = set.indexOf(this.tgtSlot[s]!, this.tgtUid[s]!);
       if (i < 0) {
         this.endGaze(ctx, s, 'lost', ctx.time);
@@ -366,7 +384,7 @@ export class IdleGazeSystem implements SimSystem {
     if (interrupt >= 0) {
       const lookP = lookProbability(set, interrupt, this.table, prof);
       if (rng.next() < lookP) {
-        this.log.push(s, ctx.time, set.uid[interrupt]!, set.type[interrupt]!, 0, lookP, false, true, GazeMode.entity, set.potentialCount);
+        this.log.push(s, ctx.time, set.uid[interrupt]!, set.type[interrupt]!, 0, lookP, false, true, GM.entity, set.potentialCount);
         this.startEntityGaze(ctx, s, interrupt, 'interrupted', null, lookP, prof);
         return;
       }
@@ -377,7 +395,7 @@ export class IdleGazeSystem implements SimSystem {
     }
     const c = chooseTarget(set, this.table, prof, rng, this.choice);
     if (c.index >= 0 && c.looked) {
-      this.log.push(s, ctx.time, set.uid[c.index]!, set.type[c.index]!, c.choiceP, c.lookP, false, false, GazeMode.entity, set.potentialCount);
+      this.log.push(s, ctx.time, set.uid[c.index]!, set.type[c.index]!, c.choiceP, c.lookP, false, false, GM.entity, set.potentialCount);
       this.startEntityGaze(ctx, s, c.index, 'choice', c.choiceP, c.lookP, prof);
       return;
     }
@@ -402,7 +420,7 @@ export class IdleGazeSystem implements SimSystem {
     if (set.count > 0 && rng.next() < r.entityShare) {
       const i = Math.min(set.count - 1, Math.floor(rng.next() * set.count));
       const dur = uniform(rng, r.minS, r.maxS);
-      this.log.push(s, ctx.time, set.uid[i]!, set.type[i]!, 1 / set.count, 1, false, false, GazeMode.entity, set.count);
+      this.log.push(s, ctx.time, set.uid[i]!, set.type[i]!, 1 / set.count, 1, false, false, GM.entity, set.count);
       this.beginEntity(ctx, s, i, dur, 'choice', 1 / set.count, 1);
       return;
     }
@@ -413,8 +431,8 @@ export class IdleGazeSystem implements SimSystem {
     this.rndCp[s] = dcos(pitch);
     this.rndSp[s] = dsin(pitch);
     const dur = uniform(rng, r.minS, r.maxS);
-    this.log.push(s, ctx.time, 0, NO_TYPE, 0, 0, false, false, GazeMode.random, set.count);
-    this.startDirectionGaze(ctx, s, GazeMode.random, dur, 'fallback');
+    this.log.push(s, ctx.time, 0, NO_TYPE, 0, 0, false, false, GM.random, set.count);
+    this.startDirectionGaze(ctx, s, GM.random, dur, 'fallback');
   }
 
   private startEntityGaze(ctx: SimContext, s: number, i: number, reason: GazeReason, choiceP: number | null, lookP: number | null, prof: ChoiceProfile): void {
@@ -428,7 +446,7 @@ export class IdleGazeSystem implements SimSystem {
     const w = ctx.world;
     const set = this.set;
     const e = set.slot[i]!;
-    w.gazeMode[s] = GazeMode.entity;
+    w.gazeMode[s] = GM.entity;
     w.gazeTarget[s] = e;
     this.tgtSlot[s] = e;
     this.tgtUid[s] = set.uid[i]!;
@@ -448,7 +466,7 @@ export class IdleGazeSystem implements SimSystem {
       area: set.area[i] as 1 | 2 | 3,
       distanceM: set.distM[i]!,
       bearingDeg,
-      farSide: w.has(e, Flag.farSide),
+      farSide: w.has(e, FL.farSide),
       reason,
       choiceP,
       lookP,
@@ -473,7 +491,7 @@ export class IdleGazeSystem implements SimSystem {
       area: null,
       distanceM: null,
       bearingDeg: null,
-      farSide: mode === GazeMode.otherSide,
+      farSide: mode === GM.otherSide,
       reason,
       choiceP: null,
       lookP: null,
@@ -535,7 +553,7 @@ export class IdleGazeSystem implements SimSystem {
     const x = w.posX[s]!;
     const y = w.posY[s]!;
     const eyeH = w.lookH[s]!;
-    if (mode === GazeMode.entity) {
+    if (mode === GM.entity) {
       const t = w.gazeTarget[s]!;
       if (t >= 0) {
         w.gazePointX[s] = w.posX[t]!;
@@ -550,19 +568,19 @@ export class IdleGazeSystem implements SimSystem {
     let px = x + this.levelM * fx;
     let py = y + this.levelM * fy;
     let ph = eyeH;
-    if (mode === GazeMode.ground) {
+    if (mode === GM.ground) {
       px = x + this.groundAheadM * fx;
       py = y + this.groundAheadM * fy;
       ph = 0;
-    } else if (mode === GazeMode.left || mode === GazeMode.right) {
-      const sn = mode === GazeMode.left ? this.sideSin : -this.sideSin;
+    } else if (mode === GM.left || mode === GM.right) {
+      const sn = mode === GM.left ? this.sideSin : -this.sideSin;
       px = x + this.levelM * (fx * this.sideCos - fy * sn);
       py = y + this.levelM * (fy * this.sideCos + fx * sn);
-    } else if (mode === GazeMode.otherSide) {
+    } else if (mode === GM.otherSide) {
       px = x + this.otherSideAheadM * fx;
       py = this.farSideY ?? y + this.otherSideAheadM * fy + this.otherSideM * fx;
       if (this.farSideY === null) px -= this.otherSideM * fy;
-    } else if (mode === GazeMode.random) {
+    } else if (mode === GM.random) {
       const cy = this.rndCy[s]!;
       const sy = this.rndSy[s]!;
       const hl = this.levelM * this.rndCp[s]!;

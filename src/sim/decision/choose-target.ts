@@ -5,6 +5,9 @@ import type { DecisionTable } from './decision-table';
 import type { ChoiceProfile } from './profile';
 import { dpow } from './det-pow';
 
+const PERSON = Kind.person;
+const dpowL = dpow;
+
 /** Outcome of one decision step (reused object; see chooseTarget). */
 export interface ChoiceResult {
   /** Index in the PerceivedSet of the picked target, -1 if none could be picked. */
@@ -42,8 +45,8 @@ export function choiceWeights(set: PerceivedSet, table: DecisionTable, profile: 
     if (set.eligible[i] === 1) {
       const t = set.type[i]!;
       const k = set.kind[i]!;
-      w = (table.choice[t]! * profile.preference[k]! * (k === Kind.person ? profile.personChoiceScale : 1)) / typeCounts[t]!;
-      w = w > 0 ? dpow(w, sharp) : 0;
+      w = (table.choice[t]! * profile.preference[k]! * (k === PERSON ? profile.personChoiceScale : 1)) / typeCounts[t]!;
+      w = w > 0 ? dpowL(w, sharp) : 0;
     }
     set.weight[i] = w;
     total += w;
@@ -53,7 +56,7 @@ export function choiceWeights(set: PerceivedSet, table: DecisionTable, profile: 
 
 /** Look Probability of an entry: the table's look value, times personLookScale for people, capped at 1. */
 export function lookProbability(set: PerceivedSet, i: number, table: DecisionTable, profile: ChoiceProfile): number {
-  const l = table.look[set.type[i]!]! * (set.kind[i] === Kind.person ? profile.personLookScale : 1);
+  const l = table.look[set.type[i]!]! * (set.kind[i] === PERSON ? profile.personLookScale : 1);
   return l > 1 ? 1 : l;
 }
 

@@ -1,6 +1,12 @@
 import { DEG, datan2, TWO_PI, wrapAngle } from '../math/det-math';
 import { GazeMode, type World } from '../world/world';
 
+// Imported bindings copied into locals once (they can be accessor calls in the hot loop under tsx).
+const atan2 = datan2;
+const wrap = wrapAngle;
+const MODE_NONE = GazeMode.none;
+const MODE_RANDOM = GazeMode.random;
+
 /** Beyond this yaw from the body facing (150 degrees) a target counts as behind. */
 const BEHIND = 150 * DEG;
 
@@ -28,7 +34,7 @@ export class GazeDirection {
   /** Computes the desired direction of person `slot`; `nearYaw` is its current gaze yaw relative to the body. */
   compute(world: World, slot: number, nearYaw: number): void {
     const mode = world.gazeMode[slot]!;
-    if (mode === GazeMode.none) {
+    if (mode === MODE_NONE) {
       this.yaw = 0;
       this.pitch = 0;
       return;
@@ -39,7 +45,7 @@ export class GazeDirection {
     const horiz = Math.sqrt(dx * dx + dy * dy);
     let yaw = 0;
     if (horiz > 1e-9) {
-      yaw = wrapAngle(datan2(dy, dx) - world.bodyYaw[slot]!);
+      yaw = wrap(atan2(dy, dx) - world.bodyYaw[slot]!);
       if (yaw > BEHIND || yaw < -BEHIND) {
         // Nearly behind: keep turning on the side the gaze is on rather than flipping across.
         const alt = yaw > 0 ? yaw - TWO_PI : yaw + TWO_PI;
@@ -48,8 +54,8 @@ export class GazeDirection {
         if (dAlt * dAlt < dYaw * dYaw) yaw = alt;
       }
     }
-    let pitch = horiz > 1e-9 || dh !== 0 ? datan2(dh, horiz) : 0;
-    if (mode !== GazeMode.random && pitch > 0) pitch = 0;
+    let pitch = horiz > 1e-9 || dh !== 0 ? atan2(dh, horiz) : 0;
+    if (mode !== MODE_RANDOM && pitch > 0) pitch = 0;
     this.yaw = yaw;
     this.pitch = pitch;
   }

@@ -1,8 +1,11 @@
-import { clamp } from '../math/det-math';
+import { clamp as clampImported } from '../math/det-math';
 import type { World } from '../world/world';
 import type { AngularProfile } from './angular-profile';
 import type { RealisationParams } from './realisation-params';
 import type { RealisationState } from './realisation-state';
+
+/** Imported binding copied into a local once (it can be an accessor call in the hot loop under tsx). */
+const clamp = clampImported;
 
 /**
  * The head (yaw and pitch relative to the torso, radians). It follows the eyes after a latency

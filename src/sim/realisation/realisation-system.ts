@@ -15,6 +15,11 @@ import { TorsoController } from './torso-controller';
 
 /** Tolerance when comparing simulated times, seconds (far below one step). */
 const TIME_EPS = 1e-9;
+// Imported constants copied into locals once (module bindings can be accessor calls in the hot loop).
+const MODE_NONE = GazeMode.none;
+const MODE_RANDOM = GazeMode.random;
+const PERSON_MASK = Flag.active | Flag.person;
+const SUBJECT = Flag.subject;
 
 /**
  * Gaze realisation: turns every person's gaze intention (`World.gazeMode`, `gazePoint{X,Y,H}`,
@@ -80,17 +85,16 @@ export class RealisationSystem implements SimSystem {
     const time = ctx.time;
     const dt = ctx.dt;
     const flags = world.flags;
-    const personMask = Flag.active | Flag.person;
     for (let slot = 0; slot < world.count; slot++) {
       const f = flags[slot]!;
-      if ((f & personMask) !== personMask) continue;
+      if ((f & PERSON_MASK) !== PERSON_MASK) continue;
       if (st.uid[slot] !== world.uid[slot]) this.initPerson(ctx, slot);
       const mode = world.gazeMode[slot]!;
-      const emit = (f & Flag.subject) !== 0 || p.ambientEvents;
+      const emit = (f & SUBJECT) !== 0 || p.ambientEvents;
 
       // Fast path: looking ahead (mode none) and fully at rest.
       if (
-        mode === GazeMode.none && st.lastGazeMode[slot] === GazeMode.none &&
+        mode === MODE_NONE && st.lastGazeMode[slot] === MODE_NONE &&
         world.torsoYaw[slot] === 0 && world.headYaw[slot] === 0 && world.headPitch[slot] === 0 &&
         world.eyeYaw[slot] === 0 && world.eyePitch[slot] === 0 &&
         st.headGoalYaw[slot] === 0 && st.headGoalPitch[slot] === 0 && st.torsoGoal[slot] === 0 &&
@@ -125,7 +129,7 @@ export class RealisationSystem implements SimSystem {
       }
 
       const scale = p.speedScale[world.speedClass[slot]!]!;
-      const idle = mode !== GazeMode.random;
+      const idle = mode !== MODE_RANDOM;
       const following = time > st.headStartAt[slot]! + TIME_EPS;
 
       // Torso: toward its goal for this gaze once the head latency has passed (held before).

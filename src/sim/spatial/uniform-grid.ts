@@ -144,8 +144,10 @@ export class UniformGrid implements NeighbourIndex {
     let cols = Math.floor(w / cell) + 1;
     let rows = Math.floor(hgt / cell) + 1;
     if (!(cols * rows <= budget)) {
-      // (w / cell + 1) * (h / cell + 1) <= budget once cell >= (w + h) / (sqrt(budget) - 1).
-      cell = Math.max(cell, (w + hgt) / (Math.sqrt(budget) - 1));
+      // Smallest cell with (w / cell + 1) * (h / cell + 1) <= budget: the positive root of
+      // (budget - 1) c^2 - (w + h) c - w h = 0; then nudged up until the floors fit too.
+      const b1 = budget - 1;
+      cell = Math.max(cell, (w + hgt + Math.sqrt((w + hgt) * (w + hgt) + 4 * b1 * w * hgt)) / (2 * b1));
       for (;;) {
         if (!Number.isFinite(cell)) {
           // Extent beyond the float range: one cell (still exact, just not fast).
@@ -156,7 +158,7 @@ export class UniformGrid implements NeighbourIndex {
         cols = Math.floor(w / cell) + 1;
         rows = Math.floor(hgt / cell) + 1;
         if (cols * rows <= budget) break;
-        cell *= 2;
+        cell *= 1.01;
       }
     }
     this.cellM = cell;

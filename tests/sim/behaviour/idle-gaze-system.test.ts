@@ -76,23 +76,41 @@ describe('IdleGazeSystem: the paper\'s idle-gaze behaviour for every subject', (
     expect(g.farSide).toBe(false);
   });
 
-  it('decisions run at the situation\'s update frequency, staggered per agent (waiting 1 Hz, walking 4 Hz)', () => {
+  it('behaviour ticks run at the situation\'s update frequency, staggered per agent (waiting 1 Hz, walking 4 Hz)', () => {
     for (const [situation, hz] of [['waiting', 1], ['walking', 4]] as const) {
       const h = harness(situation, { seed: 9 });
       const w = h.ctx.world;
       const a = addPerson(w, 0, 0, { subject: true });
       const b = addPerson(w, 50, 0, { subject: true });
-      h.run(8);
-      const phase = (slot: number) => {
-        const d = h.gaze.inspect(h.ctx, slot)!.decisions.map((x) => x.time);
-        expect(d.length).toBeGreaterThan(1);
-        for (let i = 1; i < d.length; i++) {
-          const k = (d[i]! - d[0]!) * hz;
-          expect(Math.abs(k - Math.round(k))).toBeLessThan(1e-6); // whole ticks apart
+      const ticks = new Map<number, number[]>([[a, []], [b, []]]);
+      h.run(8, (hh) => {
+        for (const s of [a, b]) {
+          const t = hh.gaze.inspect(hh.ctx, s)?.nextTickS;
+          const list = ticks.get(s)!;
+          if (t !== undefined && list[list.length - 1] !== t) list.push(t);
         }
-        return d[0]! % (1 / hz);
-      };
-      expect(phase(a)).not.toBeCloseTo(phase(b), 3); // different phases
+      });
+      for (const s of [a, b]) {
+        const list = ticks.get(s)!;
+        expect(list.length).toBeGreaterThanOrEqual(8 * hz - 1);
+        for (let i = 1; i < list.length; i++) expect(list[i]! - list[i - 1]!).toBeCloseTo(1 / hz, 9);
+      }
+      const phase = (s: number) => ticks.get(s)![0]! % (1 / hz);
+      expect(phase(a)).not.toBeCloseTo(phase(b), 3);
+      // The first gaze starts at the agent's first tick, within one interval of the start.
+      const first = starts(h.events).find((g) => g.agent === w.uid[a])!;
+      expect(first.start).toBeLessThanOrEqual(1 / hz + 1 / 60);
+    }
+  });
+
+  it('no gaps: each gaze starts within one step of the previous one\'s end', () => {
+    const { h, s } = street({ seed: 12 });
+    h.run(30);
+    const mine = ends(h.events).filter((g) => g.agent === h.ctx.world.uid[s]);
+    expect(mine.length).toBeGreaterThan(10);
+    for (let i = 1; i < mine.length; i++) {
+      expect(mine[i]!.start - mine[i - 1]!.end).toBeGreaterThanOrEqual(0);
+      expect(mine[i]!.start - mine[i - 1]!.end).toBeLessThanOrEqual(1 / 60 + 1e-9);
     }
   });
 

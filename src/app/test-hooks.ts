@@ -12,7 +12,8 @@ import type { AppView } from './app-view';
  *   time, stepIndex, frames, paused, crashed, selectedUid, scene };
  * - `subjects()`: uids of the live subjects, ascending slot order;
  * - `screenPointOf(uid)`: client pixel point of a person's chest, or null off screen;
- * - `framesDrawn()`: number of frames drawn so far.
+ * - `framesDrawn()`: number of frames drawn so far;
+ * - `drawnLayers()`: names of the objects drawn in the last frame (one draw call each).
  */
 export interface IdleGazeTestHook {
   app: AppController | null;
@@ -23,6 +24,7 @@ export interface IdleGazeTestHook {
   subjects(): number[];
   screenPointOf(uid: number): { x: number; y: number } | null;
   framesDrawn(): number;
+  drawnLayers(): string[];
 }
 
 declare global {
@@ -64,6 +66,7 @@ export function installTestHook(app: AppController, view: AppView, ready: Promis
     },
     screenPointOf: (uid) => view.screenPointOf(uid),
     framesDrawn: () => view.frames,
+    drawnLayers: () => view.view.drawnLayers(),
   };
   window.__idleGaze = hook;
   return hook;
@@ -82,5 +85,6 @@ export function installFailedHook(reason: string): void {
     subjects: () => [],
     screenPointOf: () => null,
     framesDrawn: () => 0,
+    drawnLayers: () => [],
   };
 }

@@ -71,9 +71,9 @@ export function headGeometry(female: boolean): BufferGeometry {
   const hair = female ? 0x5a3b2a : 0x3a2e26;
   const parts = [
     cylinder(0.05, 0.055, 0.06, 0xffffff, 0, -0.01, 0, 8),
-    sphere(0.115, 0xffffff, 0, 0.135, 0, 14, 10),
+    sphere(0.115, 0xffffff, 0, 0.135, 0, 10, 7),
     box(0.05, 0.045, 0.034, 0xffffff, 0.115, 0.118, 0),
-    sphere(0.12, hair, -0.025, 0.152, 0, 14, 10),
+    sphere(0.12, hair, -0.025, 0.152, 0, 10, 7),
   ];
   if (female) parts.push(box(0.09, 0.22, 0.22, hair, -0.08, 0.06, 0));
   return merge(parts);
@@ -81,7 +81,7 @@ export function headGeometry(female: boolean): BufferGeometry {
 
 /** One eye: a white ball with a dark pupil on its +X side, centred on the origin. */
 export function eyeGeometry(): BufferGeometry {
-  return merge([sphere(0.028, Palette.eyeWhite, 0, 0, 0, 10, 8), sphere(0.0145, Palette.pupil, 0.02, 0, 0, 8, 6)]);
+  return merge([sphere(0.028, Palette.eyeWhite, 0, 0, 0, 7, 5), sphere(0.0145, Palette.pupil, 0.02, 0, 0, 5, 3)]);
 }
 
 /**

@@ -1,4 +1,4 @@
-import { Color, DirectionalLight, Fog, HemisphereLight, Scene, WebGLRenderer } from 'three';
+import { Color, DirectionalLight, Fog, HemisphereLight, Scene, WebGLRenderer, type InstancedMesh, type LineSegments, type Mesh } from 'three';
 import type { SimConfig } from '../sim/config/config-schema';
 import type { SceneDefinition } from '../sim/scene/scene-schema';
 import type { World } from '../sim/world/world';
@@ -148,6 +148,23 @@ export class SceneView {
     this.stats.drawCalls = info.calls;
     this.stats.triangles = info.triangles;
     this.stats.people = this.people.people;
+  }
+
+  /**
+   * Names of the objects the renderer drew in the last frame (visible meshes and lines with
+   * something to draw): each is one draw call, whatever the number of people.
+   */
+  drawnLayers(): string[] {
+    const out: string[] = [];
+    this.scene.traverseVisible((o) => {
+      const m = o as Partial<InstancedMesh & LineSegments & Mesh>;
+      if (!(m.isMesh || m.isLineSegments)) return;
+      if (m.isInstancedMesh && (m as InstancedMesh).count === 0) return;
+      const g = m.geometry!;
+      if (g.drawRange.count === 0) return;
+      out.push(o.name || o.type);
+    });
+    return out.sort();
   }
 
   dispose(): void {

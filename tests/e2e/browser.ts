@@ -73,12 +73,20 @@ export async function serveDirectory(root: string): Promise<{ server: Server; ur
   return { server, url: `http://127.0.0.1:${port}/` };
 }
 
+export interface OpenOptions {
+  /** Wait for `window.__idleGaze.ready` (the first frame); default true. */
+  waitReady?: boolean;
+  viewport?: { width: number; height: number };
+  /** A script run in the page before any of its own (playwright addInitScript), e.g. to simulate missing WebGL. */
+  initScript?: () => void;
+}
+
 export interface E2EBrowser {
   browser: Browser;
   context: BrowserContext;
   baseUrl: string;
   /** Opens the app with a query string (for example `?scene=busstop`) and waits for its first frame. */
-  open(query?: string, options?: { waitReady?: boolean; viewport?: { width: number; height: number } }): Promise<Page>;
+  open(query?: string, options?: OpenOptions): Promise<Page>;
   /** Console errors and page errors collected on `page` so far. */
   consoleErrors(page: Page): string[];
   close(): Promise<void>;
@@ -112,6 +120,7 @@ export async function startBrowser(extraArgs: string[] = []): Promise<E2EBrowser
     async open(query = '', options = {}) {
       const page = await context.newPage();
       if (options.viewport) await page.setViewportSize(options.viewport);
+      if (options.initScript) await page.addInitScript(options.initScript);
       const list: string[] = [];
       errors.set(page, list);
       page.on('console', (m: ConsoleMessage) => {

@@ -15,6 +15,8 @@ import { startBrowser, type E2EBrowser } from './browser';
  */
 
 let b: E2EBrowser;
+/** A small viewport: software WebGL draws it faster (the panel keeps its width). */
+const SMALL = { viewport: { width: 1000, height: 640 } };
 let exportedTrace: Buffer | null = null;
 
 beforeAll(async () => {
@@ -25,20 +27,34 @@ afterAll(async () => {
 });
 
 const runningConfig = (page: Page) => page.evaluate(() => JSON.parse(JSON.stringify(window.__idleGaze!.app!.config)) as SimConfig);
-const simTime = (page: Page) => page.evaluate(() => window.__idleGaze!.app!.sim.time);
 
 /** Types a value into a panel field and commits it (Enter). */
 async function setField(page: Page, path: string, value: string): Promise<void> {
   const input = page.locator(`#panel [data-path="${path}"]`);
+  await input.evaluate((el) => {
+    const d = el.closest('details');
+    if (d) d.open = true;
+  });
   await input.scrollIntoViewIfNeeded();
   await input.fill(value);
   await input.press('Enter');
 }
 
-/** Waits until `seconds` more simulated seconds have run. */
+/**
+ * Runs `seconds` more simulated seconds at once: pauses the app's loop and does what its loop
+ * does per step (sim.step, then the trace recorder's afterStep). SwiftShader draws only a few
+ * frames per second on a loaded machine, so waiting for the live loop would take minutes.
+ */
 async function runFor(page: Page, seconds: number): Promise<void> {
-  const t0 = await simTime(page);
-  await page.waitForFunction((t) => window.__idleGaze!.app!.sim.time >= t, t0 + seconds, { timeout: 60_000, polling: 100 });
+  await page.evaluate((s) => {
+    const app = window.__idleGaze!.app!;
+    app.setPaused(true);
+    const n = Math.round(s * app.config.stepHz);
+    for (let i = 0; i < n; i++) {
+      app.sim.step();
+      app.trace.afterStep();
+    }
+  }, seconds);
 }
 
 /** Clicks an export button and returns the downloaded file. */
@@ -52,7 +68,7 @@ const carGazes = (t: Trace) => t.gazes.filter((g) => g.direction === 'entity' &&
 
 describe('panel (e2e)', () => {
   it('a look probability edited to 0 removes that type from the next exported trace, which validates against the schema', async () => {
-    const page = await b.open('?scene=street&seed=3&speed=4');
+    const page = await b.open('?scene=street&seed=3', SMALL);
     // Before the edit the street's subjects do look at cars (so the check below can fail).
     await runFor(page, 6);
     const before = JSON.parse((await download(page, 'trace')).body.toString('utf8')) as Trace;
@@ -91,7 +107,7 @@ describe('panel (e2e)', () => {
   });
 
   it('an invalid edit is refused at the field; a malformed configuration import shows the error and changes nothing', async () => {
-    const page = await b.open('?scene=street');
+    const page = await b.open('?scene=street', SMALL);
     const before = await runningConfig(page);
 
     await setField(page, 'perception.zones.socialM', '-2');
@@ -124,7 +140,7 @@ describe('panel (e2e)', () => {
   });
 
   it('a shared link reproduces the configuration in a fresh page; a tampered link is refused with a message', async () => {
-    const page = await b.open('?scene=street');
+    const page = await b.open('?scene=street', SMALL);
     await setField(page, 'walking.table.cars.look', '0.3');
     await setField(page, 'seed', '77');
     await expect.poll(() => page.locator('#panel-restart-banner').isVisible()).toBe(true);
@@ -140,6 +156,7 @@ describe('panel (e2e)', () => {
     const fresh = await b.browser.newContext({ viewport: { width: 1280, height: 800 } });
     try {
       const p2 = await fresh.newPage();
+      await p2.setViewportSize(SMALL.viewport);
       await p2.goto(link, { waitUntil: 'load' });
       await p2.waitForFunction(() => window.__idleGaze !== undefined, undefined, { timeout: 30_000 });
       await p2.evaluate(() => window.__idleGaze!.ready);
@@ -161,7 +178,7 @@ describe('panel (e2e)', () => {
   });
 
   it('the panel state survives a reload; a tampered stored state is ignored with a notice', async () => {
-    const page = await b.open('?scene=street');
+    const page = await b.open('?scene=street', SMALL);
     await setField(page, 'memory.spanS', '4');
     await expect.poll(async () => (await runningConfig(page)).memory.spanS).toBe(4);
     await page.reload({ waitUntil: 'load' });
@@ -183,7 +200,7 @@ describe('panel (e2e)', () => {
   it('an imported trace replays in the scene with a timeline that scrubs', async () => {
     expect(exportedTrace).not.toBeNull();
     const trace = JSON.parse(exportedTrace!.toString('utf8')) as Trace;
-    const page = await b.open('?scene=busstop');
+    const page = await b.open('?scene=busstop', SMALL);
     await page.setInputFiles('#import-trace-input', { name: 'run.trace.json', mimeType: 'application/json', buffer: exportedTrace! });
     await expect.poll(() => page.locator('#replay-bar').isVisible()).toBe(true);
     // The view switched to the trace's scene and the live run is paused.

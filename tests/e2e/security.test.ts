@@ -220,8 +220,9 @@ describe('a crash in the simulation loop shows a message and keeps the last good
     expect(v.ok, v.ok ? '' : v.issues.map((i) => i.message).join('\n')).toBe(true);
     if (v.ok) {
       expect(v.value.gazes.length).toBeGreaterThanOrEqual(gazesBefore);
-      expect(v.value.durationS).toBeGreaterThanOrEqual(goodTime - 1e-9);
-      expect(v.value.durationS).toBeLessThanOrEqual(goodTime + 1 / v.value.stepHz + 1e-9);
+      // Trace times are rounded to 0.1 ms (TRACE_DECIMALS.time = 4).
+      expect(v.value.durationS).toBeGreaterThanOrEqual(goodTime - 5e-5);
+      expect(v.value.durationS).toBeLessThanOrEqual(goodTime + 1 / v.value.stepHz + 5e-5);
     }
     expect(b.consoleErrors(page).filter((e) => !/injected test fault/.test(e))).toEqual([]);
     await page.close();

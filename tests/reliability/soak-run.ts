@@ -77,6 +77,7 @@ cfg.trace.sampleHz = opts.sampleHz;
 cfg.seed = 20261214;
 
 const t0 = performance.now();
+const cpu0 = process.cpuUsage();
 const sim = new Simulation(cfg, getScene(cfg.scene), opts.grid ? { index: new UniformGrid() } : {});
 const sink = new FileSink(opts.out);
 const rec = new TraceRecorder(sim, { sink: sink.write });
@@ -101,13 +102,14 @@ function counts(): { live: number; people: number; subjects: number } {
   return { live, people, subjects };
 }
 
-const samples: { simS: number; wallS: number; heapMB: number; rssMB: number; bytes: number; gazes: number; people: number; subjects: number; live: number }[] = [];
+const samples: { simS: number; wallS: number; cpuS: number; heapMB: number; rssMB: number; bytes: number; gazes: number; people: number; subjects: number; live: number }[] = [];
 const minute: { simS: number; people: number; subjects: number }[] = [];
 const sample = () => {
   gc();
   const m = process.memoryUsage();
   const c = counts();
-  samples.push({ simS: sim.time, wallS: (performance.now() - t0) / 1000, heapMB: m.heapUsed / 2 ** 20, rssMB: m.rss / 2 ** 20, bytes: sink.bytes, gazes: gazeEnds, ...c });
+  const cu = process.cpuUsage(cpu0);
+  samples.push({ simS: sim.time, wallS: (performance.now() - t0) / 1000, cpuS: (cu.user + cu.system) / 1e6, heapMB: m.heapUsed / 2 ** 20, rssMB: m.rss / 2 ** 20, bytes: sink.bytes, gazes: gazeEnds, ...c });
 };
 
 let error: string | null = null;
@@ -134,4 +136,7 @@ try {
 }
 sink.close();
 const wallS = (performance.now() - t0) / 1000;
-process.stdout.write(`${JSON.stringify({ error, options: opts, wallS, simS: sim.time, gazeStarts, gazeEnds, bytes: sink.bytes, chunks: sink.chunks, maxChunk: sink.maxChunk, samples, minute })}\n`);
+const cpu = process.cpuUsage(cpu0);
+/** CPU seconds of this (single-threaded) run: its wall time on an otherwise idle machine, whatever else shares the cores. */
+const cpuS = (cpu.user + cpu.system) / 1e6;
+process.stdout.write(`${JSON.stringify({ error, options: opts, wallS, cpuS, simS: sim.time, gazeStarts, gazeEnds, bytes: sink.bytes, chunks: sink.chunks, maxChunk: sink.maxChunk, samples, minute })}\n`);

@@ -2,6 +2,10 @@ import { ZONE_NAMES, type SimConfig } from '../config/config-schema';
 import { Kind, WALKING_CATEGORIES, walkingCategoryOf } from '../world/entity-kind';
 import type { Situation } from '../events/gaze-event';
 
+// Local bindings for the per-entity classification (tsx, used by the CLI, turns cross-module reads into getters).
+const PERSON = Kind.person;
+const walkingCategoryL = walkingCategoryOf;
+
 /**
  * The paper's decision tables (Section 4) as flat arrays indexed by target type: Choice
  * Probability, Look Probability, Minimum and Maximum Duration (seconds), plus the observed
@@ -19,9 +23,11 @@ export class DecisionTable {
   readonly minS: Float64Array;
   readonly maxS: Float64Array;
   readonly avgS: Float64Array;
+  private readonly waiting: boolean;
 
   constructor(readonly situation: Situation, cfg: SimConfig) {
-    this.names = situation === 'waiting' ? WAITING_TYPE_NAMES : WALKING_CATEGORIES;
+    this.waiting = situation === 'waiting';
+    this.names = this.waiting ? WAITING_TYPE_NAMES : WALKING_CATEGORIES;
     const n = this.names.length;
     this.choice = new Float64Array(n);
     this.look = new Float64Array(n);
@@ -50,15 +56,15 @@ export class DecisionTable {
    * subject of `subjectGender`.
    */
   typeOf(zone: number, kind: number, gender: number, subjectGender: number): number {
-    if (this.situation === 'waiting') return waitingTypeIndex(zone, kind === Kind.person);
-    return walkingCategoryOf(kind, gender, subjectGender);
+    if (this.waiting) return zone * 2 + (kind === PERSON ? 1 : 0);
+    return walkingCategoryL(kind, gender, subjectGender);
   }
 }
 
 /** Waiting type names in index order: intimate.object, intimate.person, personal.object, ... */
 export const WAITING_TYPE_NAMES: readonly string[] = ZONE_NAMES.flatMap((z) => [`${z}.object`, `${z}.person`]);
 
-/** Waiting type index of a zone (0 intimate .. 4 extra) and person/object. */
+/** Waiting type index of a zone (0 intimate .. 4 extra) and person/object (DecisionTable.typeOf inlines it). */
 export function waitingTypeIndex(zone: number, isPerson: boolean): number {
   return zone * 2 + (isPerson ? 1 : 0);
 }

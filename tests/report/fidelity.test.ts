@@ -1,0 +1,56 @@
+import { describe, expect, it } from 'vitest';
+import { calibratedConfig } from '../../src/report/calibrated-defaults';
+import { mergeConfig } from '../../src/sim/config/defaults';
+import type { SimConfig } from '../../src/sim/config/config-schema';
+import { getScene } from '../../src/sim/scene/scene-registry';
+import { Simulation } from '../../src/sim/simulation';
+import { computeTable2 } from '../../src/report/table2-report';
+import { isCensored, table2RowOf } from '../../src/report/table2-mapping';
+import { runAndRecord } from '../../src/trace/run-and-record';
+import type { Trace } from '../../src/trace/trace-format';
+
+/**
+ * Short versions of issue 7's fidelity targets on the calibrated defaults (the full-length
+ * figures are in the final report and data/calibrated/street.json). Tolerances are the targets
+ * plus two standard errors computed from the run's own counts, so that a shorter run is not held
+ * to a tighter bound than its sampling noise allows.
+ */
+
+function run(patch: Record<string, unknown>, seconds: number): Trace {
+  const cfg = mergeConfig(calibratedConfig('street'), { crowd: { subjects: 16 }, trace: { sampleHz: 10, tracks: false }, ...patch }) as SimConfig;
+  return runAndRecord(new Simulation(cfg, getScene('street')), seconds);
+}
+
+describe('street, calibrated defaults, 16 subjects, 150 s, seed 101', () => {
+  const trace = run({ seed: 101 }, 150);
+  const t2 = computeTable2(trace);
+  const n = trace.gazes.filter((g) => g.situation === 'walking').length;
+
+  it('Table 2 shares within TVD 0.03 plus 2 standard errors of the shares', () => {
+    // Sum over rows of 2 * sqrt(p (1 - p) / n), halved as in the TVD: the TVD's sampling spread bound.
+    const noise = t2.rows.reduce((s, r) => s + Math.sqrt((r.paperShare * (1 - r.paperShare)) / n), 0);
+    expect(n).toBeGreaterThan(1000);
+    expect(t2.tvd).toBeLessThanOrEqual(0.03 + noise);
+  });
+
+  it('each mean duration within 10% of the paper\'s average plus 2 standard errors', () => {
+    for (const r of t2.rows) {
+      if (r.paperAvgS === null) continue;
+      const ds = trace.gazes.filter((g) => g.situation === 'walking' && table2RowOf(g) === r.row && !isCensored(g)).map((g) => g.end - g.start);
+      const mean = ds.reduce((a, b) => a + b, 0) / ds.length;
+      const sd = Math.sqrt(ds.reduce((a, b) => a + (b - mean) ** 2, 0) / (ds.length - 1));
+      expect(ds.length, r.row).toBeGreaterThan(20);
+      expect(Math.abs(mean - r.paperAvgS), r.row).toBeLessThanOrEqual(0.1 * r.paperAvgS + (2 * sd) / Math.sqrt(ds.length));
+    }
+  });
+
+  it('no full-duration gaze outside the paper\'s min-max for its row (cut gazes included)', () => {
+    const outside = t2.rows.map((r) => [r.row, r.outsidePaperRange]);
+    expect(outside).toEqual(t2.rows.map((r) => [r.row, 0]));
+  });
+
+  it('the baselines are far: no gaze and random gaze have TVD above 5 times the target', () => {
+    expect(computeTable2(run({ seed: 101, behaviour: 'none' }, 30)).tvd).toBeGreaterThan(0.15);
+    expect(computeTable2(run({ seed: 101, behaviour: 'random' }, 60)).tvd).toBeGreaterThan(0.15);
+  });
+});

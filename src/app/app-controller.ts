@@ -243,6 +243,20 @@ export class AppController {
     this.sink?.frame(this);
   }
 
+  /**
+   * Runs `seconds` of simulated time at once (whole steps, not time-sliced: the page blocks for
+   * as long as that takes), for skipping ahead and for tests that must not depend on the frame
+   * rate. Keeps the paused state; no-op after a crash. Returns the steps run.
+   */
+  advance(seconds: number): number {
+    if (this.crashed || !(seconds > 0)) return 0;
+    const n = Math.round(seconds * this.sim.config.stepHz);
+    const ran = this.runSteps(n, Infinity);
+    this.clock.reset();
+    if (ran > 0) this.emit('step', { steps: ran, time: this.sim.time, stepIndex: this.sim.stepIndex });
+    return ran;
+  }
+
   /** One animation frame: step as the clock allows within the budget, then draw. */
   private tick(t: number): void {
     if (!this.running) return;

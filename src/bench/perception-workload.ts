@@ -1,3 +1,4 @@
+import workloadJson from '../../data/bench/perception-workload.json';
 import { defaultConfig } from '../sim/config/defaults';
 import { dcos, dsin } from '../sim/math/det-math';
 import { RngStreams, type Rng } from '../sim/random/rng-streams';
@@ -43,15 +44,19 @@ export interface PerceptionWorkloadParams {
   peripheralDeg: number;
 }
 
-/** The workload with the model's default perception. */
+/**
+ * The issue's workload (data/bench/perception-workload.json: density, speed, wander) with the
+ * model's default perception (data/defaults.json: zones, blind cones, view).
+ */
 export function standardPerceptionParams(): PerceptionWorkloadParams {
   const p = defaultConfig().perception;
+  const wl = workloadJson;
   return {
-    densityPerM2: 0.1,
-    speedMps: 1.3,
-    wanderTurnRadS: 0.5,
-    wanderPeriodS: 1,
-    dt: 1 / 60,
+    densityPerM2: wl.densityPerM2,
+    speedMps: wl.speedMps,
+    wanderTurnRadS: wl.wanderTurnRadS,
+    wanderPeriodS: wl.wanderPeriodS,
+    dt: 1 / wl.stepHz,
     intimateM: p.zones.intimateM,
     personalM: p.zones.personalM,
     socialM: p.zones.socialM,

@@ -63,16 +63,16 @@ export function createFieldInput(spec: FieldSpec, value: unknown, messageEl: HTM
       if (message === null) {
         input.removeAttribute('aria-invalid');
         input.classList.remove('invalid');
-        if (messageEl.dataset.path === spec.path) {
+        if (messageEl.dataset.errorFor === spec.path) {
           messageEl.textContent = '';
-          delete messageEl.dataset.path;
+          delete messageEl.dataset.errorFor;
           messageEl.hidden = true;
         }
       } else {
         input.setAttribute('aria-invalid', 'true');
         input.classList.add('invalid');
         messageEl.textContent = message;
-        messageEl.dataset.path = spec.path;
+        messageEl.dataset.errorFor = spec.path;
         messageEl.hidden = false;
       }
     },

@@ -16,7 +16,7 @@ import { startBrowser, type E2EBrowser } from './browser';
 
 let b: E2EBrowser;
 /** A small viewport: software WebGL draws it faster (the panel keeps its width). */
-const SMALL = { viewport: { width: 1000, height: 640 } };
+const SMALL = { viewport: { width: 900, height: 560 } };
 let exportedTrace: Buffer | null = null;
 
 beforeAll(async () => {
@@ -28,16 +28,19 @@ afterAll(async () => {
 
 const runningConfig = (page: Page) => page.evaluate(() => JSON.parse(JSON.stringify(window.__idleGaze!.app!.config)) as SimConfig);
 
-/** Types a value into a panel field and commits it (Enter). */
+/**
+ * Types a value into a panel field and commits it (the change event a user's Enter or Tab
+ * fires). Actionability checks are skipped: they wait for animation frames, which software
+ * WebGL on a loaded machine delivers only a few times a second.
+ */
 async function setField(page: Page, path: string, value: string): Promise<void> {
-  const input = page.locator(`#panel [data-path="${path}"]`);
+  const input = page.locator(`#panel input[data-path="${path}"]`);
   await input.evaluate((el) => {
     const d = el.closest('details');
     if (d) d.open = true;
   });
-  await input.scrollIntoViewIfNeeded();
-  await input.fill(value);
-  await input.press('Enter');
+  await input.fill(value, { force: true });
+  await input.dispatchEvent('change');
 }
 
 /**
@@ -59,7 +62,7 @@ async function runFor(page: Page, seconds: number): Promise<void> {
 
 /** Clicks an export button and returns the downloaded file. */
 async function download(page: Page, kind: string): Promise<{ name: string; body: Buffer }> {
-  const [dl] = await Promise.all([page.waitForEvent('download', { timeout: 30_000 }), page.locator(`#panel [data-export="${kind}"]`).click()]);
+  const [dl] = await Promise.all([page.waitForEvent('download', { timeout: 30_000 }), page.locator(`#panel [data-export="${kind}"]`).click({ force: true })]);
   const path = await dl.path();
   return { name: dl.suggestedFilename(), body: readFileSync(path!) };
 }
@@ -81,6 +84,7 @@ describe('panel (e2e)', () => {
     expect(file.name).toMatch(/\.trace\.json$/);
     const after = JSON.parse(file.body.toString('utf8')) as Trace;
     expect(after.config.walking.table.cars.look).toBe(0);
+    console.log('DEBUG', after.durationS, after.gazes.length, before.durationS, before.gazes.length, await page.evaluate(() => (window as unknown as { __idleGazePanel: { host: { traceSegmentStart(): number } } }).__idleGazePanel.host.traceSegmentStart()));
     expect(after.gazes.length).toBeGreaterThan(20);
     expect(carGazes(after)).toBe(0);
     // Other entity types are still looked at.
@@ -111,7 +115,7 @@ describe('panel (e2e)', () => {
     const before = await runningConfig(page);
 
     await setField(page, 'perception.zones.socialM', '-2');
-    const field = page.locator('#panel [data-path="perception.zones.socialM"]');
+    const field = page.locator('#panel input[data-path="perception.zones.socialM"]');
     await expect.poll(() => field.getAttribute('aria-invalid')).toBe('true');
     const msgId = await field.getAttribute('aria-describedby');
     expect(await page.locator(`#${msgId}`).textContent()).toMatch(/perception\.zones\.socialM: got -2/);
@@ -144,9 +148,9 @@ describe('panel (e2e)', () => {
     await setField(page, 'walking.table.cars.look', '0.3');
     await setField(page, 'seed', '77');
     await expect.poll(() => page.locator('#panel-restart-banner').isVisible()).toBe(true);
-    await page.locator('#panel-restart').click();
+    await page.locator('#panel-restart').click({ force: true });
     await expect.poll(async () => (await runningConfig(page)).seed).toBe(77);
-    await page.locator('#panel-share').click();
+    await page.locator('#panel-share').click({ force: true });
     await expect.poll(() => page.evaluate(() => location.hash)).toMatch(/^#config=[A-Za-z0-9_-]+$/);
     const link = await page.evaluate(() => location.href);
     const expected = await runningConfig(page);
@@ -217,7 +221,7 @@ describe('panel (e2e)', () => {
     // The view draws the replayed people.
     await expect.poll(() => page.evaluate(() => window.__idleGaze!.stats().people as number)).toBe(expectedShown);
 
-    await page.locator('#replay-exit').click();
+    await page.locator('#replay-exit').click({ force: true });
     await expect.poll(() => page.locator('#replay-bar').isVisible()).toBe(false);
     expect(await page.evaluate(() => window.__idleGaze!.app!.scene.name)).toBe('busstop');
     expect(b.consoleErrors(page)).toEqual([]);

@@ -58,7 +58,12 @@ describe('calibration update rules', () => {
     expect(w1.otherSide / w1.ahead).toBeLessThan(w0.otherSide / w0.ahead);
     expect(next.walking.table.cars.look).toBeGreaterThan(start.walking.table.cars.look);
     expect(next.walking.table.cars.choice / next.walking.table.shops.choice).toBeGreaterThan(start.walking.table.cars.choice / start.walking.table.shops.choice);
-    for (const row of Object.values(next.walking.table)) for (const v of [row.choice, row.look]) expect(v).toBeGreaterThan(0), expect(v).toBeLessThanOrEqual(1);
+    for (const row of Object.values(next.walking.table)) {
+      for (const v of [row.choice, row.look]) {
+        expect(v).toBeGreaterThan(0);
+        expect(v).toBeLessThanOrEqual(1);
+      }
+    }
     // Valid configuration, and its patch overlays to the same walking inputs.
     expect(() => configWith(streetPatch(next))).not.toThrow();
     expect(configWith(streetPatch(next)).walking.table.cars.look).toBe(next.walking.table.cars.look);

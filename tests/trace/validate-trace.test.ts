@@ -2,8 +2,11 @@ import { describe, expect, it } from 'vitest';
 import { validateTrace } from '../../src/trace/validate-trace';
 import { syntheticTrace } from './synthetic-trace';
 
+// eslint-disable-next-line @typescript-eslint/no-explicit-any -- tests break traces on purpose, anywhere
+type Loose = Record<string, any>;
+
 /** Applies `mutate` to a copy of the synthetic trace and returns the validation's issues. */
-function issuesAfter(mutate: (t: Record<string, any>) => void) {
+function issuesAfter(mutate: (t: Loose) => void) {
   const t = JSON.parse(JSON.stringify(syntheticTrace()));
   mutate(t);
   const r = validateTrace(t);
@@ -15,7 +18,7 @@ describe('validateTrace', () => {
     expect(validateTrace(syntheticTrace()).ok).toBe(true);
   });
 
-  const cases: [string, (t: Record<string, any>) => void, string, RegExp][] = [
+  const cases: [string, (t: Loose) => void, string, RegExp][] = [
     ['wrong format name', (t) => { t.format = 'other'; }, 'format', /expected "idle-gaze-trace"|Invalid input/],
     ['unknown version', (t) => { t.version = 2; }, 'version', /got 2/],
     ['missing gazes', (t) => { delete t.gazes; }, 'gazes', /got missing/],

@@ -8,12 +8,13 @@ const AHEAD_M = 3;
  * The simple gaze of everyone who is not a subject (config.crowd.ambientGaze = 'facing'): straight
  * ahead along the body's facing, at a point AHEAD_M metres ahead at eye height, so the crowd's
  * heads and eyes point somewhere plausible. Subjects are skipped (the idle-gaze behaviour writes
- * theirs); with 'model' the gaze engineer's system handles non-subjects instead.
+ * theirs); with 'model' the gaze engineer's system handles non-subjects instead. Only slots from
+ * `from` on are visited (the crowd passes the end of its static objects, which are no people).
  */
-export function applyFacingGaze(world: World): void {
+export function applyFacingGaze(world: World, from = 0): void {
   const { flags, posX, posY, bodyYaw, lookH } = world;
   const need = Flag.active | Flag.person;
-  for (let i = 0; i < world.count; i++) {
+  for (let i = from; i < world.count; i++) {
     const f = flags[i]!;
     if ((f & need) !== need || (f & Flag.subject) !== 0) continue;
     const yaw = bodyYaw[i]!;

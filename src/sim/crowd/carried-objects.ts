@@ -8,10 +8,11 @@ import { CrowdAgents, Posture, Role } from './crowd-agents';
  * ahead of the body centre, seated lower), a bag hangs at the right side (0.3 m). Both stay inside
  * the owner's intimate zone (< 0.45 m), so the owner's own object is present there all the time,
  * as in Table 1. Positions are set after everyone moved, every step; velocity and the far-side flag copy the owner's.
+ * Only slots from `from` on are visited (the static objects before it carry nothing).
  */
-export function followOwners(world: World, agents: CrowdAgents): void {
+export function followOwners(world: World, agents: CrowdAgents, from = 0): void {
   const { posX, posY, bodyYaw } = world;
-  for (let i = 0; i < world.count; i++) {
+  for (let i = from; i < world.count; i++) {
     if (agents.role[i] !== Role.carried || agents.uid[i] !== world.uid[i] || !world.isActive(i)) continue;
     const o = world.owner[i]!;
     if (o < 0 || !world.isActive(o)) continue;

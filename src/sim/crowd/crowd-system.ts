@@ -8,6 +8,7 @@ import { followOwners } from './carried-objects';
 import { CrowdAgents, PathEnd, Posture, Role } from './crowd-agents';
 import { CrowdLayout } from './crowd-layout';
 import { PedestrianSteering, turnToward, WalkResult } from './pedestrian-steering';
+import { PeopleGrid } from './people-grid';
 import { CrowdSpawner } from './spawner';
 import { VehicleTraffic } from './vehicle-traffic';
 
@@ -22,8 +23,12 @@ import { VehicleTraffic } from './vehicle-traffic';
  *
  * Order within a step: walkers and waiters in ascending slot order (steering, arrival, boarding),
  * then vehicles, then boarding/alighting at open buses, then spawns to keep the counts, then carried
- * objects follow their owners, then the non-subjects' facing gaze. Per-step work is linear in the
- * number of entities (neighbours through ctx.index) and allocates nothing in steady state.
+ * objects follow their owners, then the non-subjects' facing gaze. The static objects are created
+ * first (slots [0, staticEnd)) and never move or leave, so every per-step loop runs over the
+ * dynamic slots [staticEnd, count) only; steering finds its neighbours in the crowd's own grid of
+ * people (`people`, rebuilt at the start of each step from the same positions ctx.index holds).
+ * Per-step work is linear in the number of moving entities and tiles, and allocates nothing in
+ * steady state.
  *
  * For the renderer: `posture(slot)` (stand, sit, walk), `doorOpen(slot)` (0 closed .. 1 open for
  * buses), `layout.originX/originY` (tile origins; each tile draws the scene's layout).
@@ -34,6 +39,10 @@ export class CrowdSystem implements SimSystem {
   readonly traffic: VehicleTraffic;
   readonly spawner: CrowdSpawner;
   readonly steering: PedestrianSteering;
+  /** The crowd's neighbour grid of people (steering queries), over the whole tile plan. */
+  readonly people: PeopleGrid;
+  /** Slots [0, staticEnd) hold the layout's static objects (created first, never removed). */
+  staticEnd = 0;
   private readonly crossingBusy: Uint8Array;
   private readonly openBus: Int32Array;
   private ctxRef: SimContext;
@@ -45,7 +54,12 @@ export class CrowdSystem implements SimSystem {
     const subjects = cfg.crowd.subjects ?? scene.defaultSubjects;
     this.layout = new CrowdLayout(scene, cfg.crowd.scale, subjects);
     this.traffic = new VehicleTraffic(scene, this.layout, ctx.rng.stream('crowd:traffic'), ctx.dt);
-    this.spawner = new CrowdSpawner(scene, this.layout, ctx.rng, cfg.profiles.femaleShare);
+    const g = scene.layout.ground, plan = this.layout.plan, pad = 2;
+    const tileRows = Math.ceil(plan.tiles / plan.cols);
+    // Cells a little smaller than the sense radius: a query visits a few short row runs.
+    this.people = new PeopleGrid(g.xMin - pad, g.yMin - pad, (plan.cols - 1) * plan.pitchX + g.xMax + pad, (tileRows - 1) * plan.pitchY + g.yMax + pad,
+      Math.max(0.5, scene.pedestrians.steering.senseRadiusM * 0.75));
+    this.spawner = new CrowdSpawner(scene, this.layout, ctx.rng, cfg.profiles.femaleShare, this.people);
     this.steering = new PedestrianSteering(scene, this.layout);
     this.crossingBusy = new Uint8Array(Math.max(1, this.layout.plan.tiles * this.layout.crossXMin.length));
     this.openBus = new Int32Array(this.layout.plan.tiles).fill(-1);
@@ -70,6 +84,7 @@ export class CrowdSystem implements SimSystem {
         }, 0);
       }
     }
+    this.staticEnd = w.count;
     this.agents.grow(w.capacity);
     const waiting = scene.situation === 'waiting';
     for (let t = 0; t < plan.tiles; t++) {
@@ -99,8 +114,8 @@ export class CrowdSystem implements SimSystem {
       // Fresh spawns are checked against each other; the index is rebuilt only after init.
     }
     this.traffic.populate(w, this.agents);
-    followOwners(w, this.agents);
-    if (ctx.config.crowd.ambientGaze === 'facing') applyFacingGaze(w);
+    followOwners(w, this.agents, this.staticEnd);
+    if (ctx.config.crowd.ambientGaze === 'facing') applyFacingGaze(w, this.staticEnd);
   }
 
   update(ctx: SimContext): void {
@@ -111,11 +126,12 @@ export class CrowdSystem implements SimSystem {
     this.crossingBusy.fill(0);
     this.findOpenBuses(ctx);
     const turn = ctx.scene.pedestrians.steering.turnRateDegS * DEG * dt;
-    for (let i = 0; i < w.count; i++) {
+    this.people.rebuild(w, this.staticEnd);
+    for (let i = this.staticEnd; i < w.count; i++) {
       if ((w.flags[i]! & Flag.active) === 0 || a.uid[i] !== w.uid[i]) continue;
       const role = a.role[i];
       if (role === Role.walker) {
-        const r = this.steering.step(w, a, ctx.index, this.traffic, i, dt, this.crossingBusy);
+        const r = this.steering.step(w, a, this.people, this.traffic, i, dt, this.crossingBusy);
         if (r === WalkResult.arrived) {
           if (a.pathEnd[i] === PathEnd.wait) this.spawner.settle(ctx, a, i);
           else { this.spawner.despawn(ctx, a, i); continue; }
@@ -129,10 +145,10 @@ export class CrowdSystem implements SimSystem {
       }
     }
     this.traffic.step(w, a, ctx.time, dt, this.crossingBusy, this.removeVehicle);
-    this.spawner.serveBuses(ctx, a, this.traffic);
+    this.spawner.serveBuses(ctx, a, this.traffic, this.staticEnd);
     this.spawner.topUp(ctx, a);
-    followOwners(w, a);
-    if (ctx.config.crowd.ambientGaze === 'facing') applyFacingGaze(w);
+    followOwners(w, a, this.staticEnd);
+    if (ctx.config.crowd.ambientGaze === 'facing') applyFacingGaze(w, this.staticEnd);
   }
 
   /** For each tile, a bus standing at the stop with its doors open (or -1). */

@@ -29,6 +29,7 @@ export function avoidObstacles(obs: StaticObstacles, x: number, y: number, vx: n
 
 /** One repulsion-and-slide term of avoidObstacles for obstacle `o` seen from (x, y). */
 function pushFrom(obs: StaticObstacles, o: number, x: number, y: number, gx: number, gy: number, r: number, p: ObstacleParams, acc: Float64Array, tmp: Float64Array): void {
+  if (obs.farFrom(o, x, y, p.marginM + r)) return;
   const d = obs.closest(o, x, y, tmp) - r;
   if (d >= p.marginM) return;
   let nx = x - tmp[0]!, ny = y - tmp[1]!;
@@ -58,6 +59,7 @@ export function pushOutOfObstacles(obs: StaticObstacles, pos: Float64Array, r: n
   for (let k = obs.cellStart[c]!; k < end; k++) {
     const o = obs.cellItems[k]!;
     const x = pos[0]!, y = pos[1]!;
+    if (obs.farFrom(o, x, y, r)) continue;
     const d = obs.closest(o, x, y, tmp);
     if (d >= r) continue;
     let nx = x - tmp[0]!, ny = y - tmp[1]!;

@@ -1,12 +1,13 @@
 import { datan2, DEG, wrapAngle } from '../math/det-math';
 import type { SceneDefinition } from '../scene/scene-schema';
-import { NeighbourBuffer, type NeighbourIndex } from '../spatial/neighbour-index';
+import { NeighbourBuffer } from '../spatial/neighbour-index';
 import type { World } from '../world/world';
 import { avoidPeople, separateHard, type AvoidanceParams } from './collision-avoidance';
 import { CrowdAgents, MAX_PATH_POINTS, PointFlag, Role } from './crowd-agents';
 import type { CrowdLayout } from './crowd-layout';
 import { avoidObstacles, pushOutOfObstacles, type ObstacleParams } from './obstacle-avoidance';
 import { currentTarget, reachedTarget } from './path-following';
+import type { PeopleGrid } from './people-grid';
 import { StaticObstacles } from './static-obstacles';
 import type { VehicleTraffic } from './vehicle-traffic';
 import { WalkableArea } from './walkable-area';
@@ -22,8 +23,9 @@ const ARRIVE_M = 1.0;
 /**
  * Steering of one walking person per step (Reynolds-style behaviours summed into a desired
  * velocity, then relaxed toward it): path following toward the current waypoint, avoidance of
- * and separation from other people (neighbours from the simulation's neighbour index, which holds
- * last step's positions), avoidance of solid objects, a wait at the kerb before a crossing until no
+ * and separation from other people (neighbours within the sense radius from the crowd's people
+ * grid, which holds the positions at the start of the step, as the simulation's index does),
+ * avoidance of solid objects (through the static obstacle grid, built once), a wait at the kerb before a crossing until no
  * car is near. After the move, hard constraints keep bodies from overlapping, out of objects and
  * on the sidewalks or crossings. The body turns toward the walking direction at a bounded rate.
  * Allocates nothing per call.
@@ -56,7 +58,11 @@ export class PedestrianSteering {
     this.tau = st.relaxationS;
     this.maxFactor = st.maxSpeedFactor;
     this.turnRate = st.turnRateDegS * DEG;
-    this.obstacles = new StaticObstacles(scene, this.senseR);
+    // An obstacle matters to a person within margin + radius of it, at its position or at the point
+    // it reaches in lookAheadS at its highest speed (the avoidance looks that far ahead).
+    const body = scene.pedestrians.body.radiusM;
+    const vmax = Math.max(scene.pedestrians.speed.maxMps, scene.subjects.speed?.maxMps ?? 0) * this.maxFactor;
+    this.obstacles = new StaticObstacles(scene, this.obst.marginM + body + vmax * this.obst.lookAheadS + 0.05);
     this.walkable = new WalkableArea(scene, scene.pedestrians.body.radiusM);
   }
 
@@ -64,7 +70,7 @@ export class PedestrianSteering {
    * Moves walker `i` by one step of `dt` seconds. Marks crossing c of its tile busy in
    * `crossingBusy` while it is on it. Returns WalkResult.arrived when it reached its final point.
    */
-  step(world: World, agents: CrowdAgents, index: NeighbourIndex, traffic: VehicleTraffic, i: number, dt: number, crossingBusy: Uint8Array): number {
+  step(world: World, agents: CrowdAgents, people: PeopleGrid, traffic: VehicleTraffic, i: number, dt: number, crossingBusy: Uint8Array): number {
     this.agentsRef = agents;
     const L = this.layout;
     const t = agents.tile[i]!;
@@ -105,7 +111,7 @@ export class PedestrianSteering {
     // People and objects.
     const acc = this.acc;
     acc[0] = 0; acc[1] = 0;
-    index.query(world, world.posX[i]!, world.posY[i]!, this.senseR, i, this.nb);
+    people.query(world, world.posX[i]!, world.posY[i]!, this.senseR, i, this.nb);
     avoidPeople(world, i, this.nb, agents.comfort[i]!, this.avoid, acc);
     const r = world.radius[i]!;
     avoidObstacles(this.obstacles, lx, ly, world.velX[i]!, world.velY[i]!, dvx, dvy, r, this.obst, acc, this.tmp);

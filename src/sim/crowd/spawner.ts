@@ -9,6 +9,7 @@ import { BusState, dwellLeftS } from './bus-schedule';
 import { clippedNormal } from './clipped-normal';
 import { CrowdAgents, Group, MAX_PATH_POINTS, PathEnd, PointFlag, Posture, Role } from './crowd-agents';
 import type { CompiledRoute, CrowdLayout } from './crowd-layout';
+import type { PeopleGrid } from './people-grid';
 import type { VehicleTraffic } from './vehicle-traffic';
 
 /** A spawn point must be this clear of other people (centre to centre), metres. */
@@ -36,13 +37,21 @@ export class CrowdSpawner {
   /** Subjects spawned so far (their genders alternate by the configured female share). */
   subjectSerial = 0;
   private readonly nb = new NeighbourBuffer(32);
-  /** People added this step (not yet in the neighbour index): checked for clearance too. */
-  private readonly fresh = new Int32Array(4096);
-  private freshCount = 0;
+  /**
+   * People added this step (not yet in the neighbour index), checked for clearance too: a list per
+   * tile (head per tile, next per slot, -1 ends), so that a check looks only at its own tile and
+   * the tiles around it (people stay on their tile's ground) and setup stays linear.
+   */
+  private readonly freshHead: Int32Array;
+  private freshNext = new Int32Array(0);
+  /** Tiles whose fresh list is not empty (to clear them at the next step). */
+  private readonly freshTiles: Int32Array;
+  private freshTileCount = 0;
   private readonly nFlows: number;
   private readonly doorY: number;
 
-  constructor(private readonly scene: SceneDefinition, private readonly layout: CrowdLayout, rng: RngStreams, private readonly femaleShareSubjects: number) {
+  /** `people`: the crowd's people grid (positions at the start of the step; empty during setup). */
+  constructor(private readonly scene: SceneDefinition, private readonly layout: CrowdLayout, rng: RngStreams, private readonly femaleShareSubjects: number, private readonly people: PeopleGrid) {
     this.spawnRng = rng.stream('crowd:spawn');
     this.subjectRng = rng.stream('crowd:subjects');
     this.othersRng = rng.stream('crowd:others');
@@ -53,6 +62,8 @@ export class CrowdSpawner {
     this.subjectsLive = new Int32Array(T);
     this.othersLive = new Int32Array(T);
     this.spotOwner = new Int32Array(T * Math.max(1, layout.spots.length)).fill(-1);
+    this.freshHead = new Int32Array(T).fill(-1);
+    this.freshTiles = new Int32Array(T);
     // Doors open onto the near sidewalk, just off its kerb.
     const near = scene.layout.sidewalks.find((s) => s.side === 'near') ?? scene.layout.sidewalks[0]!;
     const roadMid = (scene.layout.road.yMin + scene.layout.road.yMax) / 2;
@@ -61,26 +72,42 @@ export class CrowdSpawner {
 
   /** Start of a step: forget last step's fresh spawns. */
   beginStep(): void {
-    this.freshCount = 0;
+    for (let k = 0; k < this.freshTileCount; k++) this.freshHead[this.freshTiles[k]!] = -1;
+    this.freshTileCount = 0;
   }
 
-  /** True if no person stands within CLEAR_M of world point (x, y). */
-  isClear(ctx: SimContext, x: number, y: number): boolean {
+  /** True if no person stands within CLEAR_M of world point (x, y), which lies on tile t. */
+  isClear(ctx: SimContext, t: number, x: number, y: number): boolean {
     const w = ctx.world;
-    ctx.index.query(w, x, y, CLEAR_M + 0.5, -1, this.nb);
+    this.people.query(w, x, y, CLEAR_M + 0.5, -1, this.nb);
     for (let k = 0; k < this.nb.count; k++) {
       const j = this.nb.ids[k]!;
       if ((w.flags[j]! & Flag.person) === 0) continue;
       const dx = w.posX[j]! - x, dy = w.posY[j]! - y;
       if (dx * dx + dy * dy < CLEAR_M * CLEAR_M) return false;
     }
-    for (let k = 0; k < this.freshCount; k++) {
-      const j = this.fresh[k]!;
-      if (!w.isActive(j)) continue;
-      const dx = w.posX[j]! - x, dy = w.posY[j]! - y;
-      if (dx * dx + dy * dy < CLEAR_M * CLEAR_M) return false;
+    if (this.freshTileCount === 0) return true;
+    const plan = this.layout.plan, cols = plan.cols, col = t % cols, row = (t - col) / cols;
+    for (let tr = row - 1; tr <= row + 1; tr++) {
+      for (let tc = col - 1; tc <= col + 1; tc++) {
+        const u = tr * cols + tc;
+        if (tr < 0 || tc < 0 || tc >= cols || u >= plan.tiles) continue;
+        for (let j = this.freshHead[u]!; j >= 0; j = this.freshNext[j]!) {
+          if (!w.isActive(j)) continue;
+          const dx = w.posX[j]! - x, dy = w.posY[j]! - y;
+          if (dx * dx + dy * dy < CLEAR_M * CLEAR_M) return false;
+        }
+      }
     }
     return true;
+  }
+
+  /** Adds `slot` to the fresh list of tile t. */
+  private markFresh(t: number, slot: number, capacity: number): void {
+    if (this.freshNext.length < capacity) { const b = new Int32Array(capacity); b.set(this.freshNext); this.freshNext = b; }
+    if (this.freshHead[t] === -1) this.freshTiles[this.freshTileCount++] = t;
+    this.freshNext[slot] = this.freshHead[t]!;
+    this.freshHead[t] = slot;
   }
 
   /** Adds a person at tile point (x, y) of tile t; returns its slot. */
@@ -107,7 +134,7 @@ export class CrowdSpawner {
     agents.group[slot] = group;
     const st = P.steering;
     agents.comfort[slot] = st.comfortMinM + (st.comfortMaxM - st.comfortMinM) * rng.next();
-    if (this.freshCount < this.fresh.length) this.fresh[this.freshCount++] = slot;
+    this.markFresh(t, slot, w.capacity);
     if (subject) this.subjectsLive[t]!++;
     if (group === Group.other) this.othersLive[t]!++;
     return slot;
@@ -167,7 +194,7 @@ export class CrowdSpawner {
     const len = Math.hypot(bx - ax, by - ay) || 1;
     const dx = (bx - ax) / len, dy = (by - ay) / len;
     const x = ax + (bx - ax) * u - dy * lat, y = ay + (by - ay) * u + dx * lat;
-    if (!this.isClear(ctx, x + L.originX[t]!, y + L.originY[t]!)) return false;
+    if (!this.isClear(ctx, t, x + L.originX[t]!, y + L.originY[t]!)) return false;
     const P = this.scene.pedestrians.speed;
     const v = clippedNormal(rng, P.meanMps, P.sdMps, P.minMps, P.maxMps);
     const yaw = headingOf(dx, dy);
@@ -196,7 +223,7 @@ export class CrowdSpawner {
     const len = Math.hypot(bx - ax, by - ay) || 1;
     const dx = (bx - ax) / len, dy = (by - ay) / len;
     const x = ax + (bx - ax) * u - dy * lat, y = ay + (by - ay) * u + dx * lat;
-    if (!this.isClear(ctx, x + L.originX[t]!, y + L.originY[t]!)) return false;
+    if (!this.isClear(ctx, t, x + L.originX[t]!, y + L.originY[t]!)) return false;
     const sp = S.speed!;
     const v = clippedNormal(rng, sp.meanMps, sp.sdMps, sp.minMps, sp.maxMps);
     const slot = this.addPerson(ctx, agents, t, x, y, headingOf(dx, dy), true, Group.subject, rng, v, false);
@@ -247,7 +274,7 @@ export class CrowdSpawner {
       const len = Math.hypot(bx - ax, by - ay) || 1;
       const dx = (bx - ax) / len, dy = (by - ay) / len;
       const x = ax - dy * lat, y = ay + dx * lat;
-      if (!this.isClear(ctx, x + L.originX[t]!, y + L.originY[t]!)) return false;
+      if (!this.isClear(ctx, t, x + L.originX[t]!, y + L.originY[t]!)) return false;
       const v = clippedNormal(rng, P.meanMps, P.sdMps, P.minMps, P.maxMps);
       slot = this.addPerson(ctx, agents, t, x, y, headingOf(dx, dy), subject, subject ? Group.subject : Group.other, rng, v, false);
       ctx.world.velX[slot] = dx * v; ctx.world.velY[slot] = dy * v;
@@ -335,7 +362,7 @@ export class CrowdSpawner {
     const dir = L.laneDir[w.lane[bus]!]!;
     const x = w.posX[bus]! - ox + dir * B.doorOffsetsM[d]!;
     const y = this.doorY;
-    if (!this.isClear(ctx, x + ox, y + oy)) return false;
+    if (!this.isClear(ctx, t, x + ox, y + oy)) return false;
     const routeId = B.exitRoutes[Math.floor(rng.next() * B.exitRoutes.length)]!;
     const r = L.routes[2 * L.routeIndex.get(routeId)! + (rng.next() < 0.5 ? 0 : 1)]!;
     const P = this.scene.pedestrians.speed;
@@ -405,7 +432,7 @@ export class CrowdSpawner {
   }
 
   /** Boarding and alighting at the buses whose doors are open. */
-  serveBuses(ctx: SimContext, agents: CrowdAgents, traffic: VehicleTraffic): void {
+  serveBuses(ctx: SimContext, agents: CrowdAgents, traffic: VehicleTraffic, from = 0): void {
     const B = this.scene.vehicles.buses;
     if (!B) return;
     const w = ctx.world;
@@ -413,7 +440,7 @@ export class CrowdSpawner {
       const bus = traffic.openedBuses[k]!;
       agents.alightLeft[bus] = B.alight.min + Math.floor(this.alightRng.next() * (B.alight.max - B.alight.min + 1));
     }
-    for (let bus = 0; bus < w.count; bus++) {
+    for (let bus = from; bus < w.count; bus++) {
       if (w.kind[bus] !== Kind.bus || !w.isActive(bus) || agents.uid[bus] !== w.uid[bus]) continue;
       if (agents.busState[bus] !== BusState.dwell) continue;
       if (agents.alightLeft[bus]! > 0 && this.alight(ctx, agents, bus, agents.alightLeft[bus]! % B.doorOffsetsM.length)) agents.alightLeft[bus]!--;

@@ -18,8 +18,10 @@ export class StaticObstacles {
   halfW: Float64Array;
   /** Disc radius for round obstacles, 0 for boxes. */
   radius: Float64Array;
+  /** Radius of a disc around the centre holding the whole obstacle, metres (a cheap first test). */
+  bound: Float64Array;
   /** Bucket grid: cell edge (m), origin, size, and the obstacles overlapping each cell (CSR). */
-  readonly cellM = 2;
+  readonly cellM = 1;
   minX = 0;
   minY = 0;
   cols = 1;
@@ -38,11 +40,13 @@ export class StaticObstacles {
     this.cx = new Float64Array(n); this.cy = new Float64Array(n);
     this.cos = new Float64Array(n); this.sin = new Float64Array(n);
     this.halfL = new Float64Array(n); this.halfW = new Float64Array(n); this.radius = new Float64Array(n);
+    this.bound = new Float64Array(n);
     list.forEach((o, i) => {
       this.cx[i] = o.x; this.cy[i] = o.y;
       this.cos[i] = dcos(o.yaw); this.sin[i] = dsin(o.yaw);
       this.halfL[i] = o.l / 2; this.halfW[i] = o.w / 2;
       this.radius[i] = o.round ? o.l / 2 : 0;
+      this.bound[i] = o.round ? o.l / 2 : Math.sqrt(o.l * o.l + o.w * o.w) / 2;
     });
     const g = scene.layout.ground;
     this.minX = g.xMin - reachM;
@@ -76,6 +80,17 @@ export class StaticObstacles {
   private rowOf(y: number): number {
     const r = Math.floor((y - this.minY) / this.cellM);
     return r < 0 ? 0 : r >= this.rows ? this.rows - 1 : r;
+  }
+
+  /**
+   * True if tile point (x, y) is certainly farther than `clearM` from obstacle `i`'s surface (by
+   * its bounding disc, with a hair of slack so that rounding never skips one that `closest` would
+   * put within `clearM`). Lets the callers skip `closest` for most of a cell's obstacles.
+   */
+  farFrom(i: number, x: number, y: number, clearM: number): boolean {
+    const dx = x - this.cx[i]!, dy = y - this.cy[i]!;
+    const b = this.bound[i]! + clearM + 1e-6;
+    return dx * dx + dy * dy > b * b;
   }
 
   /** Cell holding tile point (x, y): its obstacles are cellItems[cellStart[c] .. cellStart[c+1]). */

@@ -23,6 +23,15 @@ export class RealisationState {
   headGoalPitch = new Float64Array(0);
   torsoGoal = new Float64Array(0);
 
+  /**
+   * Gaze point relative to the person (metres) and body yaw (radians) at the last full update,
+   * to skip people whose intention and pose are unchanged and at rest (NaN: never).
+   */
+  lastRelX = new Float64Array(0);
+  lastRelY = new Float64Array(0);
+  lastRelH = new Float64Array(0);
+  lastBodyYaw = new Float64Array(0);
+
   // Velocities of the profiles, radians per second.
   torsoVel = new Float64Array(0);
   headVelYaw = new Float64Array(0);
@@ -61,6 +70,10 @@ export class RealisationState {
     this.headGoalYaw = f64(this.headGoalYaw);
     this.headGoalPitch = f64(this.headGoalPitch);
     this.torsoGoal = f64(this.torsoGoal);
+    this.lastRelX = f64(this.lastRelX);
+    this.lastRelY = f64(this.lastRelY);
+    this.lastRelH = f64(this.lastRelH);
+    this.lastBodyYaw = f64(this.lastBodyYaw);
     this.torsoVel = f64(this.torsoVel);
     this.headVelYaw = f64(this.headVelYaw);
     this.headVelPitch = f64(this.headVelPitch);

@@ -15,8 +15,10 @@ import { TorsoController } from './torso-controller';
 
 /** Tolerance when comparing simulated times, seconds (far below one step). */
 const TIME_EPS = 1e-9;
+/** Changes of the relative gaze point (metres) and body yaw (radians) below these count as none. */
+const REL_EPS_M = 1e-9;
+const YAW_EPS = 1e-12;
 // Imported constants copied into locals once (module bindings can be accessor calls in the hot loop).
-const MODE_NONE = GazeMode.none;
 const MODE_RANDOM = GazeMode.random;
 const PERSON_MASK = Flag.active | Flag.person;
 const SUBJECT = Flag.subject;
@@ -42,7 +44,8 @@ const SUBJECT = Flag.subject;
  * (RealisationState); the loop runs over slots in ascending order and allocates nothing per step
  * (except the blink events it emits). Non-subjects take a lighter path only in their random
  * streams (one shared stream instead of one per person) and in not emitting blink events; a
- * person looking straight ahead at rest skips the kinematics entirely.
+ * person at rest whose gaze intention, relative gaze point and facing are unchanged (a walker
+ * looking ahead) skips the kinematics entirely.
  */
 export class RealisationSystem implements SimSystem {
   private readonly state = new RealisationState();
@@ -92,18 +95,31 @@ export class RealisationSystem implements SimSystem {
       const mode = world.gazeMode[slot]!;
       const emit = (f & SUBJECT) !== 0 || p.ambientEvents;
 
-      // Fast path: looking ahead (mode none) and fully at rest.
+      const gazeStart = world.gazeStart[slot]!;
+      const shift = gazeStart !== st.lastGazeStart[slot] || mode !== st.lastGazeMode[slot] || world.gazeTarget[slot] !== st.lastGazeTarget[slot];
+      let following = time > st.headStartAt[slot]! + TIME_EPS;
+      const relX = world.gazePointX[slot]! - world.posX[slot]!;
+      const relY = world.gazePointY[slot]! - world.posY[slot]!;
+      const relH = world.gazePointH[slot]! - world.lookH[slot]!;
+      const bodyYaw = world.bodyYaw[slot]!;
+
+      // Fast path: everything at rest on its goal, and neither the intention nor the gaze point
+      // relative to the person nor the body facing changed (to within 1e-9 m / 1e-12 rad) since
+      // the last full update: nothing would move. Typical of people looking ahead as they walk.
       if (
-        mode === MODE_NONE && st.lastGazeMode[slot] === MODE_NONE &&
-        world.torsoYaw[slot] === 0 && world.headYaw[slot] === 0 && world.headPitch[slot] === 0 &&
-        world.eyeYaw[slot] === 0 && world.eyePitch[slot] === 0 &&
-        st.headGoalYaw[slot] === 0 && st.headGoalPitch[slot] === 0 && st.torsoGoal[slot] === 0 &&
+        !shift && following &&
         st.torsoVel[slot] === 0 && st.headVelYaw[slot] === 0 && st.headVelPitch[slot] === 0 &&
-        st.gazeVelYaw[slot] === 0 && st.gazeVelPitch[slot] === 0
+        st.gazeVelYaw[slot] === 0 && st.gazeVelPitch[slot] === 0 &&
+        Math.abs(relX - st.lastRelX[slot]!) <= REL_EPS_M && Math.abs(relY - st.lastRelY[slot]!) <= REL_EPS_M &&
+        Math.abs(relH - st.lastRelH[slot]!) <= REL_EPS_M && Math.abs(bodyYaw - st.lastBodyYaw[slot]!) <= YAW_EPS
       ) {
         this.blinks.update(world, st, slot, time, p, emit, ctx.events);
         continue;
       }
+      st.lastRelX[slot] = relX;
+      st.lastRelY[slot] = relY;
+      st.lastRelH[slot] = relH;
+      st.lastBodyYaw[slot] = bodyYaw;
 
       const t0 = world.torsoYaw[slot]!;
       const hy0 = world.headYaw[slot]!;
@@ -112,13 +128,13 @@ export class RealisationSystem implements SimSystem {
       dir.compute(world, slot, t0 + hy0 + world.eyeYaw[slot]!);
 
       // A new gaze shift: a new gaze started, or the mode or the target changed.
-      const gazeStart = world.gazeStart[slot]!;
-      if (gazeStart !== st.lastGazeStart[slot] || mode !== st.lastGazeMode[slot] || world.gazeTarget[slot] !== st.lastGazeTarget[slot]) {
+      if (shift) {
         st.lastGazeStart[slot] = gazeStart;
         st.lastGazeMode[slot] = mode;
         st.lastGazeTarget[slot] = world.gazeTarget[slot]!;
         const startAt = time + p.headLatencyS;
         st.headStartAt[slot] = startAt;
+        following = false;
         // Planned head movement as seen from the body: the head's final orientation with the torso
         // at its goal for this gaze, against where the head is now.
         const tg = this.torso.goal(dir.yaw, world.gazeEnd[slot]! - gazeStart, t0, p);
@@ -128,9 +144,9 @@ export class RealisationSystem implements SimSystem {
         this.blinks.onGazeShift(st, slot, time, startAt, Math.sqrt(ay * ay + ap * ap), p);
       }
 
-      const scale = p.speedScale[world.speedClass[slot]!]!;
+      const k = world.speedClass[slot]!;
+      const scale = p.speedScale[k < 3 ? k : 1]!;
       const idle = mode !== MODE_RANDOM;
-      const following = time > st.headStartAt[slot]! + TIME_EPS;
 
       // Torso: toward its goal for this gaze once the head latency has passed (held before).
       if (following) st.torsoGoal[slot] = this.torso.goal(dir.yaw, world.gazeEnd[slot]! - gazeStart, t0, p);
@@ -186,6 +202,10 @@ export class RealisationSystem implements SimSystem {
     st.blinkEnd[slot] = -Infinity;
     st.blinkFrom[slot] = 0;
     st.pendingBlinkAt[slot] = NaN;
+    st.lastRelX[slot] = NaN;
+    st.lastRelY[slot] = NaN;
+    st.lastRelH[slot] = NaN;
+    st.lastBodyYaw[slot] = NaN;
     this.blinks.initSpontaneous(st, slot, ctx.time, this.params);
   }
 }

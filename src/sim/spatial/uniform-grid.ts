@@ -24,6 +24,14 @@ const ACTIVE = Flag.active;
 /** Indexed iff (flags & SKIP_MASK) === ACTIVE: live and not unperceivable. */
 const SKIP_MASK = Flag.active | Flag.unperceivable;
 
+/** Replaces `out.ids` by a larger array holding at least `need` slots, keeping the first `keep`; returns it. */
+function growIds(out: NeighbourBuffer, need: number, keep: number): Int32Array {
+  const b = new Int32Array(Math.max(need, out.ids.length * 2));
+  b.set(out.ids.subarray(0, keep));
+  out.ids = b;
+  return b;
+}
+
 /** Fewest cells the grid may always use, whatever the number of entities. */
 const MIN_CELL_BUDGET = 1024;
 
@@ -257,22 +265,30 @@ export class UniformGrid implements NeighbourIndex {
         const items = this.cellItems;
         const ix = this.itemX;
         const iy = this.itemY;
+        let ids = out.ids;
+        let count = 0;
         for (let row = r0; row <= r1; row++) {
           // A row of neighbouring cells is one contiguous run of items.
           const base = row * cols;
+          const begin = start[base + c0]!;
           const end = start[base + c1 + 1]!;
-          for (let k = start[base + c0]!; k < end; k++) {
+          if (ids.length < count + (end - begin)) ids = growIds(out, count + (end - begin), count);
+          // Branch-free compaction: write every candidate, advance only past those in range (the
+          // in-range test is a coin flip for the branch predictor; `+(a <= b)` compiles to no branch).
+          for (let k = begin; k < end; k++) {
             const dx = ix[k]! - x;
             const dy = iy[k]! - y;
-            if (dx * dx + dy * dy <= r2) {
-              const s = items[k]!;
-              if (s === self) continue;
-              const f = flags[s]!;
-              if ((f & SKIP_MASK) !== ACTIVE) continue;
-              out.push(s);
-            }
+            ids[count] = items[k]!;
+            count += +(dx * dx + dy * dy <= r2);
           }
         }
+        // Then drop self and the entities removed or made unperceivable since the rebuild.
+        let kept = 0;
+        for (let q = 0; q < count; q++) {
+          const sl = ids[q]!;
+          if (sl !== self && (flags[sl]! & SKIP_MASK) === ACTIVE) ids[kept++] = sl;
+        }
+        out.count = kept;
       }
     }
     if (this.oddCount > 0) {

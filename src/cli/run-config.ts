@@ -1,4 +1,5 @@
-import { readFileSync } from 'node:fs';
+import { readFileSync, statSync } from 'node:fs';
+import { formatBytes, MAX_CONFIG_BYTES } from '../io/file-limits';
 import type { SimConfig } from '../sim/config/config-schema';
 import { defaultConfig, mergeConfig } from '../sim/config/defaults';
 import { validateConfig } from '../sim/config/validate-config';
@@ -37,8 +38,12 @@ export function presetPatch(name: PresetName): unknown {
 export function readConfigFile(path: string): unknown {
   let text: string;
   try {
+    // Refuse a huge file by its size before reading it (the panel's import limit).
+    const size = statSync(path).size;
+    if (size > MAX_CONFIG_BYTES) throw new UsageError(`--config ${path} is ${formatBytes(size)}; expected at most ${formatBytes(MAX_CONFIG_BYTES)} (a configuration is a few kB)`);
     text = readFileSync(path, 'utf8');
   } catch (e) {
+    if (e instanceof UsageError) throw e;
     throw new UsageError(`--config ${path}: cannot read the file (${(e as NodeJS.ErrnoException).code ?? (e as Error).message})`);
   }
   try {

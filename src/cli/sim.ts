@@ -70,8 +70,8 @@ function main(argv: string[]): number {
     } else {
       const trace = rec.toTrace();
       gazes = trace.gazes.length;
+      // Exactly serializeTrace(trace): the browser's export of the same run has the same bytes.
       writeTraceJsonChunks(trace, (s) => file.write(s));
-      file.write('\n');
     }
     rec.dispose();
     out.commit();

@@ -44,10 +44,11 @@ export class AppPanelHost implements PanelHost {
   }
 
   applyConfig(cfg: SimConfig): string[] {
+    const unchanged = JSON.stringify(cfg) === JSON.stringify(this.app.config);
     const r = this.app.applyConfig(cfg);
     if (!r.ok) throw new Error(r.error);
     if (r.applied === 'restart-needed') return r.restartNeeded;
-    if (this.app.trace.recording) {
+    if (!unchanged && this.app.trace.recording) {
       // A new trace segment: the trace's config is the one its gazes were decided under.
       this.app.trace.attach(this.app.sim, this.app.subjectCount(), true, true);
       this.segmentStartS = this.app.sim.time;
@@ -125,11 +126,10 @@ export class AppPanelHost implements PanelHost {
     if (!this.savedSink) {
       this.savedSink = this.app.sink;
       const inner = this.savedSink;
-      const host = this;
       this.app.sink = {
-        frame(app: AppController) {
+        frame: (app: AppController) => {
           if (!inner) return;
-          inner.frame(host.replay ? host.replayView(app) : app);
+          inner.frame(this.replay ? this.replayView(app) : app);
         },
       };
     }

@@ -49,8 +49,9 @@ export class PanelModel {
     return this.editValue(spec.path, parsed.value);
   }
 
-  /** Sets one value (already parsed) and applies it. */
+  /** Sets one value (already parsed) and applies it; the same value again changes nothing (Enter then blur commit twice). */
   editValue(path: string, value: unknown): ChangeResult {
+    if (JSON.stringify(getAt(this.cfg, path)) === JSON.stringify(value)) return { ok: true, restartNeeded: this.pendingRestart() };
     return this.setConfig(setAt(this.cfg, path, value));
   }
 

@@ -84,7 +84,6 @@ describe('panel (e2e)', () => {
     expect(file.name).toMatch(/\.trace\.json$/);
     const after = JSON.parse(file.body.toString('utf8')) as Trace;
     expect(after.config.walking.table.cars.look).toBe(0);
-    console.log('DEBUG', after.durationS, after.gazes.length, before.durationS, before.gazes.length, await page.evaluate(() => (window as unknown as { __idleGazePanel: { host: { traceSegmentStart(): number } } }).__idleGazePanel.host.traceSegmentStart()));
     expect(after.gazes.length).toBeGreaterThan(20);
     expect(carGazes(after)).toBe(0);
     // Other entity types are still looked at.

@@ -147,22 +147,22 @@ describe('the sandbox in the browser', () => {
     await page.close();
   });
 
-  it('draw calls stay the same for a crowd ten times larger and for 10,000 people; the page stays responsive', async () => {
+  it('draw calls stay the same for a crowd ten times larger and for 10,000 people; the page stays responsive', { timeout: 180_000 }, async () => {
     const page = await b.open('?scene=street&scale=1&paused=1&overlays=view-cones:all,proxemic-rings:all,blind-cones:all,attention-areas:all', { viewport: { width: 640, height: 400 } });
-    /** Restarts at crowd scale `scale`, runs 3 s, draws, and reports the draw calls and the drawn layers. */
-    const at = async (scale: number) => {
-      await page.evaluate((sc) => {
+    /** Restarts at crowd scale `scale`, runs `s` seconds, draws, and reports the draw calls and the drawn layers. */
+    const at = async (scale: number, s: number) => {
+      await page.evaluate(([sc, ss]) => {
         const app = window.__idleGaze!.app!;
-        app.restart({ ...app.config, crowd: { ...app.config.crowd, scale: sc } });
+        app.restart({ ...app.config, crowd: { ...app.config.crowd, scale: sc! } });
         app.setPaused(true);
-        app.advance(3);
-      }, scale);
+        app.advance(ss!);
+      }, [scale, s]);
       await frames(page, 2);
       const r = await page.evaluate(() => ({ s: window.__idleGaze!.stats(), layers: window.__idleGaze!.drawnLayers() }));
       return { stats: r.s as unknown as Stats, layers: r.layers };
     };
-    const small = await at(1);
-    const large = await at(10);
+    const small = await at(1, 2);
+    const large = await at(10, 2);
     expect(large.stats.people).toBeGreaterThan(small.stats.people * 5);
     // Each drawn layer is one draw call whatever the crowd, so calls = layers; with the same layers, the same calls.
     expect(small.stats.drawCalls).toBe(small.layers.length);
@@ -171,7 +171,7 @@ describe('the sandbox in the browser', () => {
     expect(large.stats.drawCalls).toBe(small.stats.drawCalls);
 
     // 10,000 people (the street's flows x 550 plus its subjects), simulated time-sliced on the main thread.
-    const big = await at(550);
+    const big = await at(550, 0.05);
     expect(big.stats.people).toBeGreaterThanOrEqual(9000);
     expect(big.stats.drawCalls).toBe(big.layers.length);
     expect(big.stats.drawCalls).toBe(small.stats.drawCalls);

@@ -5,9 +5,12 @@ import { setAt } from '../../src/io/config-path';
 
 const SCENES = ['busstop', 'street'];
 
+// eslint-disable-next-line @typescript-eslint/no-explicit-any -- tests write wrong types on purpose
+type Loose = Record<string, any>;
+
 /** Checks a default configuration with one change; returns the issues (expects a rejection). */
-function rejected(change: (c: Record<string, any>) => void) {
-  const c = defaultConfig() as unknown as Record<string, any>;
+function rejected(change: (c: Loose) => void) {
+  const c = defaultConfig() as unknown as Loose;
   change(c);
   const r = checkConfig(c, { scenes: SCENES });
   expect(r.ok).toBe(false);

@@ -4,6 +4,7 @@ import { mergeConfig } from '../../src/sim/config/defaults';
 import type { SimConfig } from '../../src/sim/config/config-schema';
 import { getScene } from '../../src/sim/scene/scene-registry';
 import { Simulation } from '../../src/sim/simulation';
+import { computeTable1, table1KeyOf } from '../../src/report/table1-report';
 import { computeTable2 } from '../../src/report/table2-report';
 import { isCensored, table2RowOf } from '../../src/report/table2-mapping';
 import { runAndRecord } from '../../src/trace/run-and-record';
@@ -71,4 +72,33 @@ describe('street, calibrated defaults, 16 subjects, 150 s, seed 101', () => {
     expect(computeTable2(run({ seed: 101, behaviour: 'none' }, 30)).tvd).toBeGreaterThan(0.15);
     expect(computeTable2(run({ seed: 101, behaviour: 'random' }, 60)).tvd).toBeGreaterThan(0.15);
   });
+});
+
+describe('bus stop, calibrated defaults, 9 subjects, 240 s, seed 5', () => {
+  let trace: Trace;
+  beforeAll(() => {
+    const cfg = mergeConfig(calibratedConfig('busstop'), { seed: 5, crowd: { subjects: 9 }, trace: { sampleHz: 10, tracks: false } }) as SimConfig;
+    trace = runAndRecord(new Simulation(cfg, getScene('busstop')), 240);
+  });
+
+  it('mean durations of cells with at least 10 full gazes within 15% of the paper\'s average plus 2 standard errors', () => {
+    const t1 = computeTable1(trace);
+    let checked = 0;
+    for (const c of t1.cells) {
+      if (c.paperAvgS === null) continue;
+      const ds = trace.gazes.filter((g) => g.situation === 'waiting' && table1KeyOf(g) === `${c.zone}.${c.type}` && !isCensored(g)).map((g) => g.end - g.start);
+      if (ds.length < 10) continue;
+      checked++;
+      const mean = ds.reduce((a, b) => a + b, 0) / ds.length;
+      const sd = Math.sqrt(ds.reduce((a, b) => a + (b - mean) ** 2, 0) / (ds.length - 1));
+      expect(Math.abs(mean - c.paperAvgS), `${c.zone}.${c.type}`).toBeLessThanOrEqual(0.15 * c.paperAvgS + (2 * sd) / Math.sqrt(ds.length));
+    }
+    expect(checked).toBeGreaterThanOrEqual(4);
+  });
+
+  // Known gap (issue 7 target "cells with >= 30 s exposure within 5 pp"): the behaviour's exposure
+  // counts every perceived entity (about 25 at once per subject at the bus stop), while the paper
+  // counted only annotated potential targets; no look/choice probability can bring a share of
+  // 1-15% to the paper's 23-100% (15 min, seed 3: 1 of 10 cells within 5 pp, worst 99.5 pp).
+  it.todo('Table 1 shares of cells with >= 30 s exposure within 5 pp of the paper');
 });

@@ -117,3 +117,19 @@ describe('PanelModel: live edits validated on the whole candidate', () => {
     expect(host.sim.config.behaviour).toBe('model');
   });
 });
+
+describe('PanelModel: repeated commits', () => {
+  it('committing the same value again applies nothing (Enter then blur)', () => {
+    const host = new SimHost();
+    let applied = 0;
+    const apply = host.applyConfig.bind(host);
+    host.applyConfig = (cfg) => {
+      applied++;
+      return apply(cfg);
+    };
+    const m = new PanelModel(host);
+    expect(m.editValue('memory.spanS', 3).ok).toBe(true);
+    expect(m.editValue('memory.spanS', 3).ok).toBe(true);
+    expect(applied).toBe(1);
+  });
+});

@@ -19,9 +19,11 @@ function smooth(u: number): number {
  *   `gazeShiftProbability` a blink is scheduled `leadS` before the head's movement onset;
  * - spontaneous: a renewal process with mean rate `spontaneousPerMin` and a refractory period.
  * Each blink lasts uniform(minDurationS, maxDurationS): the lids close over the first
- * `closeFraction` of it and reopen, more slowly, over the rest. A blink that starts while the lids
- * are reopening from another closes them again from where they are; a spontaneous blink that is
- * due during another blink waits for it to end (its renewal clock keeps running).
+ * `closeFraction` of it and reopen, more slowly, over the rest. A gaze-evoked blink that falls due
+ * during another blink closes the lids again from where they are (the earlier blink's event keeps
+ * its planned end), unless that blink began at most `leadS` before it and so already covers the
+ * shift; a spontaneous blink that falls due during another waits for it to end (its renewal clock
+ * keeps running from the scheduled time, so the mean rate is kept).
  */
 export class BlinkController {
   /**

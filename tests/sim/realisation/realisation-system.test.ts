@@ -1,4 +1,5 @@
 import { describe, expect, it } from 'vitest';
+import { configWith } from '../../../src/sim/config/defaults';
 import { DEG } from '../../../src/sim/math/det-math';
 import { GazeMode, type GazeModeName } from '../../../src/sim/world/world';
 import { GazeScript, RealisationRig, type ScriptedShift } from './realisation-rig';
@@ -352,6 +353,52 @@ describe('RealisationSystem: people, events and determinism', () => {
     const amb2 = all.addPerson(5, 0, 0, false);
     for (let i = 0; i < 60 * STEP_HZ; i++) all.step();
     expect(all.blinks.some((b) => b.agent === all.world.uid[amb2]!)).toBe(true);
+  });
+
+  it('lets a walker looking ahead come to rest, and still turns its head when its facing turns', () => {
+    const rig = new RealisationRig(12);
+    const s = rig.addPerson(0, 0, 0, false);
+    const w = rig.world;
+    let facing = 0;
+    // Like the crowd's ambient gaze: walk along the facing, look 3 m ahead at eye height.
+    rig.behaviours.push({
+      tick() {
+        w.posX[s] = w.posX[s]! + 1.4 * Math.cos(w.bodyYaw[s]!) * DT;
+        w.posY[s] = w.posY[s]! + 1.4 * Math.sin(w.bodyYaw[s]!) * DT;
+        w.gazeMode[s] = GazeMode.ahead;
+        w.gazePointX[s] = w.posX[s]! + 3 * Math.cos(facing);
+        w.gazePointY[s] = w.posY[s]! + 3 * Math.sin(facing);
+        w.gazePointH[s] = w.lookH[s]!;
+      },
+    });
+    w.eyeYaw[s] = 10 * DEG;
+    w.headYaw[s] = -20 * DEG;
+    for (let i = 0; i < 3 * STEP_HZ; i++) rig.step();
+    expect(w.headYaw[s]).toBe(0);
+    expect(w.eyeYaw[s]).toBe(0);
+    // The body turns 30 degrees right while the gaze point stays ahead of the old facing.
+    w.bodyYaw[s] = -30 * DEG;
+    for (let i = 0; i < 2 * STEP_HZ; i++) rig.step();
+    expect((w.torsoYaw[s]! + w.headYaw[s]! + w.eyeYaw[s]!) / DEG).toBeCloseTo(30, 6);
+    expect(w.headYaw[s]! / DEG).toBeGreaterThan(10);
+    // And when the point follows the new facing, it comes back.
+    facing = -30 * DEG;
+    for (let i = 0; i < 2 * STEP_HZ; i++) rig.step();
+    expect(Math.abs(w.headYaw[s]!) + Math.abs(w.eyeYaw[s]!)).toBeLessThan(1e-9);
+  });
+
+  it('applies a live configuration change from the next step (narrower eye range)', () => {
+    const rig = new RealisationRig(13);
+    const s = rig.addPerson(0, 0, 0);
+    rig.step();
+    rig.gazeAt(s, GazeMode.entity, 60, 5, 1.62, 10);
+    for (let i = 0; i < 10; i++) rig.step();
+    expect(Math.abs(rig.world.eyeYaw[s]!) / DEG).toBeGreaterThan(25);
+    rig.ctx.config = configWith({ seed: 13, realisation: { eyes: { yawRangeDeg: 20 } } });
+    for (let i = 0; i < 120; i++) {
+      rig.step();
+      expect(Math.abs(rig.world.eyeYaw[s]!) / DEG).toBeLessThanOrEqual(20 * FP);
+    }
   });
 
   it('leaves non-persons untouched', () => {

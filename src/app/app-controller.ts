@@ -43,6 +43,10 @@ export interface LoopStats {
   fps: number;
   /** Mean wall time of one simulation step over the last second, milliseconds. */
   simMs: number;
+  /** Longest single step over the last second, milliseconds. */
+  simMsMax: number;
+  /** Most steps run in one frame over the last second. */
+  stepsPerFrameMax: number;
   /** Wall time spent stepping per frame (mean over the last second), milliseconds. */
   simFrameMs: number;
   /** Steps per second actually run over the last second. */
@@ -83,7 +87,7 @@ export class AppController {
   selectedUid: number | null = null;
   /** Set when the loop stopped on an exception. */
   crashed: { message: string; time: number; stepIndex: number } | null = null;
-  readonly stats: LoopStats = { fps: 0, simMs: 0, simFrameMs: 0, stepsPerS: 0, speedRatio: 1, behind: false };
+  readonly stats: LoopStats = { fps: 0, simMs: 0, simMsMax: 0, stepsPerFrameMax: 0, simFrameMs: 0, stepsPerS: 0, speedRatio: 1, behind: false };
   sink: FrameSink | null = null;
 
   private clock!: FixedStepClock;
@@ -102,6 +106,8 @@ export class AppController {
   private winFrames = 0;
   private winSteps = 0;
   private winStepMs = 0;
+  private winStepMax = 0;
+  private winFrameStepsMax = 0;
 
   constructor(config: SimConfig, options: AppControllerOptions = {}) {
     this.raf = options.raf ?? ((cb) => requestAnimationFrame(cb));
@@ -266,6 +272,7 @@ export class AppController {
     if (!this.paused && !this.crashed) {
       const granted = this.clock.beginFrame(wallS, this.timeScale);
       const ran = granted > 0 ? this.runSteps(granted, this.budgetMs) : 0;
+      this.winFrameStepsMax = Math.max(this.winFrameStepsMax, ran);
       this.clock.endFrame(ran);
       this.stats.behind = this.clock.behind;
       if (ran > 0) this.emit('step', { steps: ran, time: this.sim.time, stepIndex: this.sim.stepIndex });
@@ -280,12 +287,16 @@ export class AppController {
       this.stats.fps = (this.winFrames * 1000) / span;
       this.stats.simMs = this.winSteps > 0 ? this.winStepMs / this.winSteps : 0;
       this.stats.simFrameMs = this.winStepMs / Math.max(1, this.winFrames);
+      this.stats.simMsMax = this.winStepMax;
+      this.stats.stepsPerFrameMax = this.winFrameStepsMax;
       this.stats.stepsPerS = (this.winSteps * 1000) / span;
       this.stats.speedRatio = this.paused ? 1 : this.clock.takeSpeedRatio();
       this.winStart = now;
       this.winFrames = 0;
       this.winSteps = 0;
       this.winStepMs = 0;
+      this.winStepMax = 0;
+      this.winFrameStepsMax = 0;
     }
     this.sink?.frame(this);
   }
@@ -298,17 +309,21 @@ export class AppController {
     const t0 = this.now();
     let ran = 0;
     // The first step always runs, so a slow simulation still advances every frame.
-    while (ran < max && (ran === 0 || this.now() - t0 < budgetMs)) {
+    let last = t0;
+    while (ran < max && (ran === 0 || last - t0 < budgetMs)) {
       try {
         this.sim.step();
       } catch (err) {
         this.fail(err);
         break;
       }
+      const now = this.now();
+      this.winStepMax = Math.max(this.winStepMax, now - last);
+      last = now;
       this.trace.afterStep();
       ran++;
     }
-    const ms = this.now() - t0;
+    const ms = last - t0;
     this.winSteps += ran;
     this.winStepMs += ms;
     return ran;

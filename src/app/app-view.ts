@@ -39,6 +39,12 @@ export class AppView implements FrameSink {
   private readonly tmpV = new Vector3();
   /** Frames drawn (for tests waiting on a fresh frame). */
   frames = 0;
+  /** Wall time of the last frame's view update and draw call submission, milliseconds. */
+  renderMs = 0;
+  /** Longest such time over the last ~2 seconds, milliseconds. */
+  renderMsMax = 0;
+  private renderWinStart = -1;
+  private renderWinMax = 0;
 
   constructor(readonly app: AppController, readonly shell: ShellLayout, sceneLabels: { name: string; label: string }[]) {
     this.view = new SceneView(shell.canvas);
@@ -130,9 +136,18 @@ export class AppView implements FrameSink {
     f.config = app.sim.config;
     f.selectedSlot = app.selectedSlot();
     if (app.selectedUid !== null && f.selectedSlot < 0) app.select(null);
+    const t0 = performance.now();
     this.view.render(f, app.crashed === null);
     this.frames++;
     const now = performance.now();
+    this.renderMs = now - t0;
+    this.renderWinMax = Math.max(this.renderWinMax, this.renderMs);
+    if (this.renderWinStart < 0 || now - this.renderWinStart > 2000) {
+      this.renderMsMax = this.renderWinMax;
+      this.renderWinMax = this.renderMs;
+      this.renderWinStart = now;
+    }
+    this.renderMsMax = Math.max(this.renderMsMax, this.renderMs);
     this.counter.update(app, this.view.stats, now);
     if (this.lastInspectorMs < 0 || now - this.lastInspectorMs > 250) {
       this.lastInspectorMs = now;

@@ -8,7 +8,7 @@ import type { AppView } from './app-view';
  * - `app`: the AppController (commands such as `app.restart(cfg)` and `app.select(uid)` go through it);
  * - `view`: the AppView (overlay and camera modes, picking);
  * - `ready`: resolves once the first frame has been drawn (rejects if the app could not start);
- * - `stats()`: { drawCalls, triangles, people, subjects, fps, simMs, simFrameMs, behind, speedRatio,
+ * - `stats()`: { drawCalls, triangles, people, subjects, fps, simMs, simFrameMs, simMsMax, stepsPerFrameMax, renderMs, renderMsMax, behind, speedRatio,
  *   time, stepIndex, frames, paused, crashed, selectedUid, scene };
  * - `subjects()`: uids of the live subjects, ascending slot order;
  * - `screenPointOf(uid)`: client pixel point of a person's chest, or null off screen;
@@ -48,6 +48,10 @@ export function installTestHook(app: AppController, view: AppView, ready: Promis
       fps: app.stats.fps,
       simMs: app.stats.simMs,
       simFrameMs: app.stats.simFrameMs,
+      simMsMax: app.stats.simMsMax,
+      stepsPerFrameMax: app.stats.stepsPerFrameMax,
+      renderMs: view.renderMs,
+      renderMsMax: view.renderMsMax,
       behind: app.stats.behind,
       speedRatio: app.stats.speedRatio,
       time: app.sim.time,

@@ -201,11 +201,11 @@ export function* gazesBmlParts(gazes: readonly BmlGaze[], options: BmlOptions = 
     while (i < sorted.length) {
       const agent = sorted[i]!.agent;
       const c = xmlEscape(characterId(agent));
-      let block = `  <bml xmlns="${BML_NAMESPACE}" id="bml-${c}" characterId="${c}">\n`;
+      yield `  <bml xmlns="${BML_NAMESPACE}" id="bml-${c}" characterId="${c}">\n`;
       for (; i < sorted.length && sorted[i]!.agent === agent; i++) {
-        block += `    ${bmlGazeElement(bmlGazeAttrs(sorted[i]!, tracks.get(agent), limits))}\n`;
+        yield `    ${bmlGazeElement(bmlGazeAttrs(sorted[i]!, tracks.get(agent), limits))}\n`;
       }
-      yield `${block}  </bml>\n`;
+      yield '  </bml>\n';
     }
   }
   yield '</bmlTrace>\n';

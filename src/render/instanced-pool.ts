@@ -19,7 +19,7 @@ export class InstancedPool {
 
   constructor(
     readonly name: string,
-    readonly geometry: BufferGeometry,
+    public geometry: BufferGeometry,
     readonly material: Material,
     parent: Object3D,
     options: { color?: boolean; initial?: number; renderOrder?: number; shadows?: boolean } = {},
@@ -46,6 +46,12 @@ export class InstancedPool {
     old.dispose();
     this.mesh = next;
     this.parent.add(next);
+  }
+
+  /** Draws the instances with another geometry (level of detail); the caller keeps and disposes both. */
+  setGeometry(g: BufferGeometry): void {
+    this.geometry = g;
+    this.mesh.geometry = g;
   }
 
   /** Sets the number of instances drawn and flags the buffers for upload; hides the mesh when empty. */

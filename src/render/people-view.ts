@@ -1,5 +1,5 @@
 import { OVERLAY_BASE_H } from './layout-view';
-import { Group, MeshBasicMaterial, MeshLambertMaterial, RingGeometry } from 'three';
+import { Group, MeshBasicMaterial, MeshLambertMaterial, RingGeometry, type BufferGeometry } from 'three';
 import { Gender } from '../sim/world/entity-kind';
 import { Flag, type World } from '../sim/world/world';
 import { writeHiddenMatrix, writeYawPitchMatrix } from './coords';
@@ -9,6 +9,7 @@ import {
   EYE_FWD,
   EYE_HALF_SPACING,
   EYE_UP,
+  type FigureDetail,
   type FigureFit,
   fitFigure,
   HIP_H,
@@ -21,6 +22,9 @@ import {
   seatedLegsGeometry,
   torsoGeometry,
 } from './person-figure-geometry';
+
+/** Above this many people the figures use the low level of detail. */
+export const LOW_DETAIL_PEOPLE = 3000;
 
 const SKIN = Palette.skin.map(linearRgb);
 const FEMALE = linearRgb(Palette.female);
@@ -57,6 +61,9 @@ export class PeopleView {
   private readonly pools: InstancedPool[];
   /** Number of people drawn in the last update. */
   people = 0;
+  /** Current level of detail (see FigureDetail); switches at LOW_DETAIL_PEOPLE. */
+  detail: FigureDetail = 'high';
+  private readonly geometries: Record<FigureDetail, BufferGeometry[]>;
 
   constructor() {
     this.group.name = 'people';
@@ -78,11 +85,30 @@ export class PeopleView {
       g,
     );
     this.pools = [this.legsF, this.legsM, this.legsSeated, this.torso, this.headF, this.headM, this.eyes, this.lids, this.markers];
+    const parts = [this.legsF, this.legsM, this.torso, this.headF, this.headM, this.eyes];
+    this.geometries = {
+      high: parts.map((p) => p.geometry),
+      low: [femaleLegsGeometry('low'), maleLegsGeometry('low'), torsoGeometry('low'), headGeometry(true, 'low'), headGeometry(false, 'low'), eyeGeometry('low')],
+    };
+    this.detailParts = parts;
+  }
+
+  private readonly detailParts: InstancedPool[];
+
+  /** Swaps the parts' geometries to the given level of detail (same parts, same draw calls). */
+  setDetail(detail: FigureDetail): void {
+    if (detail === this.detail) return;
+    this.detail = detail;
+    const geos = this.geometries[detail];
+    this.detailParts.forEach((p, i) => p.setGeometry(geos[i]!));
   }
 
   /** Writes every person's parts from the world. */
   update(world: World): void {
     const n = world.count;
+    // Level of detail by crowd size, with hysteresis so it does not flicker at the threshold.
+    if (this.detail === 'high' && this.people > LOW_DETAIL_PEOPLE) this.setDetail('low');
+    else if (this.detail === 'low' && this.people < LOW_DETAIL_PEOPLE * 0.8) this.setDetail('high');
     for (const p of this.pools) p.ensure(n * (p === this.eyes || p === this.lids ? 2 : 1));
     const legsF = this.legsF.matrices;
     const legsM = this.legsM.matrices;
@@ -192,7 +218,7 @@ export class PeopleView {
   }
 
   dispose(): void {
-    const geos = new Set(this.pools.map((p) => p.geometry));
+    const geos = new Set([...this.pools.map((p) => p.geometry), ...this.geometries.high, ...this.geometries.low]);
     const mats = new Set(this.pools.map((p) => p.material));
     for (const p of this.pools) p.dispose();
     for (const g of geos) g.dispose();

@@ -19,17 +19,26 @@ export const EYE_FWD = 0.095;
 export const EYE_UP = 0.155;
 export const EYE_HALF_SPACING = 0.045;
 
+/**
+ * Level of detail of the figure: `high` for ordinary crowds, `low` (a few boxes and coarse
+ * spheres, about a sixth of the triangles) for very large crowds, where fill and vertex cost
+ * decide the frame rate. The parts and their frames are the same, so only geometries swap.
+ */
+export type FigureDetail = 'high' | 'low';
+
 /** Female legs: a dress-like cone, painted in the female leg colour. */
-export function femaleLegsGeometry(): BufferGeometry {
+export function femaleLegsGeometry(detail: FigureDetail = 'high'): BufferGeometry {
+  const n = detail === 'high' ? 10 : 5;
   return merge([
-    cylinder(0.15, 0.26, 0.62, Palette.femaleLegs, 0, 0.3),
-    cylinder(0.05, 0.05, 0.3, 0xd6a585, 0, 0, 0.08, 6),
-    cylinder(0.05, 0.05, 0.3, 0xd6a585, 0, 0, -0.08, 6),
+    cylinder(0.15, 0.26, 0.62, Palette.femaleLegs, 0, 0.3, 0, n),
+    cylinder(0.05, 0.05, 0.3, 0xd6a585, 0, 0, 0.08, detail === 'high' ? 6 : 3),
+    cylinder(0.05, 0.05, 0.3, 0xd6a585, 0, 0, -0.08, detail === 'high' ? 6 : 3),
   ]);
 }
 
 /** Male legs: two straight legs and hips (trousers). */
-export function maleLegsGeometry(): BufferGeometry {
+export function maleLegsGeometry(detail: FigureDetail = 'high'): BufferGeometry {
+  if (detail === 'low') return merge([box(0.14, 0.92, 0.34, Palette.maleLegs, 0, 0.46, 0)]);
   return merge([
     cylinder(0.075, 0.065, 0.86, Palette.maleLegs, 0, 0, 0.09, 8),
     cylinder(0.075, 0.065, 0.86, Palette.maleLegs, 0, 0, -0.09, 8),
@@ -55,7 +64,8 @@ export function seatedLegsGeometry(): BufferGeometry {
 }
 
 /** Torso with arms, from the hips (y = 0) up to the shoulders; white so the instance colour shows. */
-export function torsoGeometry(): BufferGeometry {
+export function torsoGeometry(detail: FigureDetail = 'high'): BufferGeometry {
+  if (detail === 'low') return merge([box(0.24, 0.56, 0.42, 0xffffff, 0, 0.28, 0), box(0.1, 0.56, 0.6, 0xffffff, 0, 0.24, 0)]);
   return merge([
     box(0.24, 0.56, 0.42, 0xffffff, 0, 0.28, 0),
     cylinder(0.055, 0.05, 0.58, 0xffffff, 0, -0.04, 0.26, 6),
@@ -67,20 +77,22 @@ export function torsoGeometry(): BufferGeometry {
  * Head with the pivot at the neck (y = 0): neck, face, a nose that makes the facing readable,
  * and hair (long for `female`). Skin parts are white: the instance colour gives the skin tone.
  */
-export function headGeometry(female: boolean): BufferGeometry {
+export function headGeometry(female: boolean, detail: FigureDetail = 'high'): BufferGeometry {
   const hair = female ? 0x5a3b2a : 0x3a2e26;
+  const [w, h] = detail === 'high' ? [10, 7] : [6, 4];
   const parts = [
-    cylinder(0.05, 0.055, 0.06, 0xffffff, 0, -0.01, 0, 8),
-    sphere(0.115, 0xffffff, 0, 0.135, 0, 10, 7),
+    cylinder(0.05, 0.055, 0.06, 0xffffff, 0, -0.01, 0, detail === 'high' ? 8 : 4),
+    sphere(0.115, 0xffffff, 0, 0.135, 0, w, h),
     box(0.05, 0.045, 0.034, 0xffffff, 0.115, 0.118, 0),
-    sphere(0.12, hair, -0.025, 0.152, 0, 10, 7),
+    sphere(0.12, hair, -0.025, 0.152, 0, w, h),
   ];
   if (female) parts.push(box(0.09, 0.22, 0.22, hair, -0.08, 0.06, 0));
   return merge(parts);
 }
 
 /** One eye: a white ball with a dark pupil on its +X side, centred on the origin. */
-export function eyeGeometry(): BufferGeometry {
+export function eyeGeometry(detail: FigureDetail = 'high'): BufferGeometry {
+  if (detail === 'low') return merge([box(0.04, 0.04, 0.04, Palette.eyeWhite), box(0.012, 0.022, 0.022, Palette.pupil, 0.021, 0, 0)]);
   return merge([sphere(0.028, Palette.eyeWhite, 0, 0, 0, 7, 5), sphere(0.0145, Palette.pupil, 0.02, 0, 0, 5, 3)]);
 }
 

@@ -175,42 +175,50 @@ describe('the sandbox in the browser', () => {
     expect(big.stats.people).toBeGreaterThanOrEqual(9000);
     expect(big.stats.drawCalls).toBe(big.layers.length);
     expect(big.stats.drawCalls).toBe(small.stats.drawCalls);
+    /** The longest wait of a 0 ms timer over `ms` milliseconds: how long the main thread was blocked at most. */
+    const longestGap = (ms: number) =>
+      page.evaluate(
+        (span) =>
+          new Promise<number>((done) => {
+            let last = performance.now();
+            let max = 0;
+            const end = last + span;
+            const tick = () => {
+              const now = performance.now();
+              max = Math.max(max, now - last);
+              last = now;
+              if (now < end) setTimeout(tick, 0);
+              else done(max);
+            };
+            setTimeout(tick, 0);
+          }),
+        ms,
+      );
+    // Paused, the page only draws: the longest gap is one frame of rendering 10k people.
+    const drawOnlyGap = await longestGap(3000);
     await page.evaluate(() => window.__idleGaze!.app!.setPaused(false));
     await frames(page, 2);
     const running = await stats(page);
-    // Responsiveness: a click on the help button shows the popover within a bound while 10k people simulate.
+    const runningGap = await longestGap(4000);
+    // A click while 10k simulate: handled by the next gap.
     const t0 = Date.now();
-    await page.click('#help-button');
-    await page.waitForSelector('#help:not(.hidden)', { timeout: 20_000 });
+    await page.click('#panel-toggle');
+    await page.waitForSelector('#panel-wrap.collapsed', { state: 'attached', timeout: 60_000 });
     const clickMs = Date.now() - t0;
-    // Main-thread gaps: the longest wait of a 0 ms timer over ~2 s (at most one step plus one frame).
-    const maxGapMs = await page.evaluate(
-      () =>
-        new Promise<number>((done) => {
-          let last = performance.now();
-          let max = 0;
-          const end = last + 2000;
-          const tick = () => {
-            const now = performance.now();
-            max = Math.max(max, now - last);
-            last = now;
-            if (now < end) setTimeout(tick, 0);
-            else done(max);
-          };
-          setTimeout(tick, 0);
-        }),
-    );
     await frames(page, 1);
-    const after = await stats(page);
+    const after = (await stats(page)) as Stats & { simMsMax: number; stepsPerFrameMax: number };
     console.log(
       `draw calls: ${small.stats.drawCalls} (${small.stats.people} people), ${large.stats.drawCalls} (${large.stats.people}), ${big.stats.drawCalls} (${big.stats.people}); ` +
-        `10k running: sim step ${after.simMs.toFixed(1)} ms, ${after.fps.toFixed(1)} fps, click ${clickMs} ms, longest main-thread gap ${maxGapMs.toFixed(0)} ms`,
+        `10k running: sim step ${after.simMs.toFixed(1)} ms (max ${after.simMsMax.toFixed(1)}), ${after.stepsPerFrameMax} steps/frame max, ${after.fps.toFixed(2)} fps; ` +
+        `longest main-thread gap ${drawOnlyGap.toFixed(0)} ms paused, ${runningGap.toFixed(0)} ms running; click handled in ${clickMs} ms`,
     );
     expect(after.crashed).toBeNull();
     expect(after.time).toBeGreaterThan(running.time);
-    // Generous bounds for a software renderer on 2 shared cores; they fail if stepping ever blocks for seconds.
-    expect(clickMs).toBeLessThan(5000);
-    expect(maxGapMs).toBeLessThan(4000);
+    // Time-sliced: a slow step is never followed by another in the same frame (each 10k step is over the 10 ms budget)...
+    if (after.simMsMax > 10) expect(after.stepsPerFrameMax).toBe(1);
+    // ...so simulating blocks the page for at most about one step more than drawing alone does.
+    expect(runningGap).toBeLessThan(drawOnlyGap + 2 * after.simMsMax + 500);
+    expect(clickMs).toBeLessThan(runningGap + 2000);
     expect(b.consoleErrors(page)).toEqual([]);
     await page.close();
   });

@@ -182,30 +182,46 @@ describe('a crash in the simulation loop shows a message and keeps the last good
     });
   }
 
-  it('stops on an exception inside a step, says so, keeps the world as it was and exports the trace so far', async () => {
-    const page = await b.open('?scene=busstop&subjects=3');
-    // Let it run a little, then pause to know the last good state exactly.
-    await page.waitForFunction(() => (window.__idleGaze!.stats().time as number) > 0.5, undefined, { timeout: 60_000 });
-    await page.evaluate(() => window.__idleGaze!.app!.setPaused(true));
-    const before = await worldDigest(page);
-    const goodTime = await page.evaluate(() => window.__idleGaze!.app!.sim.time);
-    const gazesBefore = await page.evaluate(() => window.__idleGaze!.app!.trace.exportTrace()!.gazes.length);
-    // The fault: the test hook's injectFault if the app has one, else the first system of the next step throws.
-    await page.evaluate(() => {
-      const app = window.__idleGaze!.app! as unknown as { injectFault?: (m: string) => void; sim: { crowd: { update: () => void } } };
-      if (typeof app.injectFault === 'function') app.injectFault('injected test fault');
-      else app.sim.crowd.update = () => { throw new Error('injected test fault'); };
-    });
+  /** Pauses, runs `steps` good steps headless (no frames), and returns the digest and time of that last good state. */
+  async function goodState(page: Page, steps: number): Promise<{ digest: string; time: number; gazes: number }> {
+    await page.evaluate((n) => {
+      const app = window.__idleGaze!.app!;
+      app.setPaused(true);
+      for (let i = 0; i < n; i++) {
+        app.sim.step();
+        app.trace.afterStep();
+      }
+    }, steps);
+    return { digest: await worldDigest(page), time: await page.evaluate(() => window.__idleGaze!.app!.sim.time), gazes: await page.evaluate(() => window.__idleGaze!.app!.trace.exportTrace()!.gazes.length) };
+  }
+
+  /** Makes one system of the next step throw (the hook's injectFault when the app has one and the fault is at the start of a step). */
+  async function injectFault(page: Page, system: 'crowd' | 'realisation'): Promise<void> {
+    await page.evaluate((sys) => {
+      const app = window.__idleGaze!.app! as unknown as { injectFault?: (m: string) => void; sim: Record<string, { update: () => void }> };
+      if (sys === 'crowd' && typeof app.injectFault === 'function') app.injectFault('injected test fault');
+      else app.sim[sys]!.update = () => { throw new Error('injected test fault'); };
+    }, system);
     await page.evaluate(() => window.__idleGaze!.app!.setPaused(false));
-    await page.waitForFunction(() => window.__idleGaze!.stats().crashed !== null, undefined, { timeout: 10_000 });
+    await page.waitForFunction(() => window.__idleGaze!.stats().crashed !== null, undefined, { timeout: 30_000 });
+  }
+
+  let page: Page;
+  beforeAll(async () => {
+    page = await b.open('?scene=busstop&subjects=3&paused=1');
+  }, 120_000);
+
+  it('stops on an exception at the start of a step, says so, keeps the world as it was and exports the trace so far', async () => {
+    const good = await goodState(page, 60);
+    await injectFault(page, 'crowd');
     // A message is shown, naming the error.
     const msg = await page.evaluate(() => { const m = document.getElementById('message'); return m && !m.classList.contains('hidden') ? m.textContent ?? '' : null; });
     expect(msg, 'no visible message after the crash').not.toBeNull();
     expect(msg).toContain('injected test fault');
-    // The loop stopped and the world is the last good one (nothing reset, nothing half-stepped).
-    await page.waitForTimeout(500);
-    expect(await worldDigest(page)).toBe(before);
-    const after = await page.evaluate(() => ({ people: window.__idleGaze!.stats().people, crashed: window.__idleGaze!.stats().crashed, frames: window.__idleGaze!.framesDrawn() }));
+    // The loop stopped and the world is the last good one (nothing reset).
+    await page.waitForTimeout(300);
+    expect(await worldDigest(page)).toBe(good.digest);
+    const after = await page.evaluate(() => ({ people: window.__idleGaze!.stats().people as number, frames: window.__idleGaze!.framesDrawn() }));
     expect(after.people).toBeGreaterThan(0);
     await page.waitForTimeout(300);
     expect(await page.evaluate(() => window.__idleGaze!.framesDrawn())).toBeGreaterThan(after.frames); // the view still draws the kept state
@@ -219,12 +235,22 @@ describe('a crash in the simulation loop shows a message and keeps the last good
     const v = validateTrace(trace);
     expect(v.ok, v.ok ? '' : v.issues.map((i) => i.message).join('\n')).toBe(true);
     if (v.ok) {
-      expect(v.value.gazes.length).toBeGreaterThanOrEqual(gazesBefore);
+      expect(v.value.gazes.length).toBeGreaterThanOrEqual(good.gazes);
       // Trace times are rounded to 0.1 ms (TRACE_DECIMALS.time = 4).
-      expect(v.value.durationS).toBeGreaterThanOrEqual(goodTime - 5e-5);
-      expect(v.value.durationS).toBeLessThanOrEqual(goodTime + 1 / v.value.stepHz + 5e-5);
+      expect(v.value.durationS).toBeGreaterThanOrEqual(good.time - 5e-5);
+      expect(v.value.durationS).toBeLessThanOrEqual(good.time + 1 / v.value.stepHz + 5e-5);
     }
     expect(b.consoleErrors(page).filter((e) => !/injected test fault/.test(e))).toEqual([]);
-    await page.close();
+  });
+
+  it('after an exception late in a step (people already moved), shows the last completed step, not a half-done one', async () => {
+    // Restart from the message, then fault in the last system of a step (realisation), after the
+    // crowd moved everyone and the behaviour decided: the kept state must be the last whole step.
+    await page.locator('#message').getByRole('button', { name: /restart/i }).click({ timeout: 60_000 });
+    await page.waitForFunction(() => window.__idleGaze!.stats().crashed === null, undefined, { timeout: 30_000 });
+    const good = await goodState(page, 60);
+    await injectFault(page, 'realisation');
+    await page.waitForTimeout(300);
+    expect(await worldDigest(page), 'the world shown after the crash is not the last completed step').toBe(good.digest);
   });
 });

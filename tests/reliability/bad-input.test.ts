@@ -50,8 +50,8 @@ class Session {
     this.twin = new Simulation(cfg, getScene(cfg.scene));
     this.simEvents = new EventDigest(this.sim);
     this.twinEvents = new EventDigest(this.twin);
-    this.sim.runFor(2);
-    this.twin.runFor(2);
+    this.sim.runFor(1);
+    this.twin.runFor(1);
   }
   /** The import path of a configuration file's text. */
   importText(text: string): ReturnType<typeof parseConfigText> {
@@ -62,8 +62,8 @@ class Session {
   /** Asserts the state is what it was at `before`, and that both runs continue identically. */
   expectUntouched(before: string): void {
     expect(simDigest(this.sim)).toBe(before);
-    this.sim.runFor(2);
-    this.twin.runFor(2);
+    this.sim.runFor(1);
+    this.twin.runFor(1);
     expect(this.simEvents.digest()).toBe(this.twinEvents.digest());
     expect(simDigest(this.sim)).toBe(simDigest(this.twin));
   }

@@ -218,12 +218,12 @@ export class IdleGazeSystem implements SimSystem {
     this.sUid[s] = uid;
     this.role[s] = w.has(s, FL.subject) ? Role.subject : Role.ambient;
     // Streams are created once per agent and kept (rng-streams.ts).
-    const prof = ctx.rng.stream(`agent:${uid}:profile`);
+    const prof = ctx.rng.stream(`agent:${ctx.world.streamKey[s]}:profile`);
     const p = drawProfile(prof, ctx.config.profiles);
     this.profile[s] = profileIndex(p.extrovert, p.shortGlancer);
     // Stagger the ticks: the first one falls at a per-agent phase within one interval.
     this.nextTick[s] = ctx.time + prof.next() * this.intervalS;
-    this.rngs[s] = ctx.rng.stream(`agent:${uid}:decide`);
+    this.rngs[s] = ctx.rng.stream(`agent:${ctx.world.streamKey[s]}:decide`);
     this.open[s] = 0;
     this.gazes[s] = null;
     this.tgtSlot[s] = -1;

@@ -185,9 +185,9 @@ export class RealisationSystem implements SimSystem {
     const uid = world.uid[slot]!;
     const subject = (world.flags[slot]! & Flag.subject) !== 0;
     st.uid[slot] = uid;
-    const speedRng = subject ? ctx.rng.stream(`agent:${uid}:speed-class`) : this.ambientSpeedRng;
+    const speedRng = subject ? ctx.rng.stream(`agent:${ctx.world.streamKey[slot]}:speed-class`) : this.ambientSpeedRng;
     world.speedClass[slot] = drawSpeedClass(speedRng, ctx.config, ctx.scene.situation);
-    st.blinkRng[slot] = subject ? ctx.rng.stream(`agent:${uid}:blink`) : this.ambientBlinkRng;
+    st.blinkRng[slot] = subject ? ctx.rng.stream(`agent:${ctx.world.streamKey[slot]}:blink`) : this.ambientBlinkRng;
     // The person starts looking ahead: a gaze the behaviour already set is its first shift.
     st.lastGazeStart[slot] = world.gazeStart[slot]!;
     st.lastGazeMode[slot] = GazeMode.none;

@@ -69,6 +69,12 @@ export class World {
   owner = new Int32Array(0);
   /** Simulated time the entity appeared, seconds. */
   bornAt = new Float64Array(0);
+  /**
+   * Name of the entity's own random streams (for example `street:subject#17`): set by whoever
+   * spawns it from its place in its own flow, so that adding an agent to one flow does not shift
+   * the draws of agents in other flows (uids are global and would). Defaults to `uid:<uid>`.
+   */
+  streamKey: string[] = [];
 
   // Gaze realisation state (people): torso yaw is relative to the body, head relative to the
   // torso, eyes relative to the head. Radians.
@@ -158,6 +164,7 @@ export class World {
     this.lane[slot] = spec.lane ?? -1;
     this.owner[slot] = spec.owner ?? -1;
     this.bornAt[slot] = time;
+    this.streamKey[slot] = spec.streamKey ?? `uid:${this.uid[slot]}`;
     this.torsoYaw[slot] = 0; this.headYaw[slot] = 0; this.headPitch[slot] = 0;
     this.eyeYaw[slot] = 0; this.eyePitch[slot] = 0; this.lid[slot] = 0;
     this.gazeMode[slot] = 0; this.gazeTarget[slot] = -1;
@@ -232,6 +239,8 @@ export interface EntitySpec {
   lane?: number;
   owner?: number;
   flags?: number;
+  /** Stable name for the entity's random streams (see World.streamKey). */
+  streamKey?: string;
 }
 
 /** Degrees to radians, for configuration values given in degrees. */

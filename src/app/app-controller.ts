@@ -147,7 +147,7 @@ export class AppController {
   restart(config: SimConfig = this.sim.config): void {
     const cfg = parseConfig(config);
     const scene = getScene(cfg.scene);
-    const sim = new Simulation(cfg, scene, { index: new UniformGrid() });
+    const sim = new Simulation(cfg, scene, { index: new UniformGrid(), guardSteps: true });
     this.unsubscribeSim?.();
     this.trace.detach();
     this.sim = sim;

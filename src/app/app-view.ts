@@ -93,8 +93,13 @@ export class AppView implements FrameSink {
   private onRestart(): void {
     const sim = this.app.sim;
     const scene = this.app.scene;
-    const crowd = sim.crowd as unknown as { plan?: TilePlan };
-    const plan = crowd.plan ?? planTiles(scene, sim.config.crowd.scale, sim.config.crowd.subjects ?? scene.defaultSubjects);
+    const crowd = sim.crowd as unknown as { layout?: { plan?: TilePlan }; agents?: { door?: Float64Array } };
+    const agents = crowd.agents;
+    this.view.busDoors.doorOpening = (slot) => {
+      const d = agents?.door;
+      return d && slot < d.length ? d[slot]! : null;
+    };
+    const plan = crowd.layout?.plan ?? planTiles(scene, sim.config.crowd.scale, sim.config.crowd.subjects ?? scene.defaultSubjects);
     const tiles: TileOrigins = { count: plan.tiles, origin: (t, out) => tileOrigin(plan, t, out) };
     this.view.setScene(scene, tiles, this.focusPoint());
     this.frameInput.world = sim.world;

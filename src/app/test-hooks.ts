@@ -13,7 +13,8 @@ import type { AppView } from './app-view';
  * - `subjects()`: uids of the live subjects, ascending slot order;
  * - `screenPointOf(uid)`: client pixel point of a person's chest, or null off screen;
  * - `framesDrawn()`: number of frames drawn so far;
- * - `drawnLayers()`: names of the objects drawn in the last frame (one draw call each).
+ * - `drawnLayers()`: names of the objects drawn in the last frame (one draw call each);
+ * - `layerNames()`: names of every drawable object, drawn or not (a fixed set).
  */
 export interface IdleGazeTestHook {
   app: AppController | null;
@@ -25,6 +26,7 @@ export interface IdleGazeTestHook {
   screenPointOf(uid: number): { x: number; y: number } | null;
   framesDrawn(): number;
   drawnLayers(): string[];
+  layerNames(): string[];
 }
 
 declare global {
@@ -71,6 +73,7 @@ export function installTestHook(app: AppController, view: AppView, ready: Promis
     screenPointOf: (uid) => view.screenPointOf(uid),
     framesDrawn: () => view.frames,
     drawnLayers: () => view.view.drawnLayers(),
+    layerNames: () => view.view.layerNames(),
   };
   window.__idleGaze = hook;
   return hook;
@@ -90,5 +93,6 @@ export function installFailedHook(reason: string): void {
     screenPointOf: () => null,
     framesDrawn: () => 0,
     drawnLayers: () => [],
+    layerNames: () => [],
   };
 }

@@ -21,9 +21,9 @@ const SPEC: Record<string, OptionSpec> = {
   workload: { type: 'string', choices: ['perception', 'full', 'all'], describe: 'which workload to run (default all)' },
   agents: { type: 'string', describe: 'agents (perception) or subjects (full): one number or a comma list, each 1..1000000 (default 1000,10000,100000)' },
   json: { type: 'boolean', describe: 'one JSON object per line instead of a table' },
-  steps: { type: 'number', integer: true, min: 5, max: 100000, describe: 'timed steps per measurement (default 50 perception, 60 full)' },
-  warmup: { type: 'number', integer: true, min: 0, max: 100000, describe: 'untimed steps first (default 30 perception, 120 full)' },
-  'heap-steps': { type: 'number', integer: true, min: 0, max: 1000000, describe: 'further steps over which heap growth is measured (default 1000; 10000 for the issue\'s target)' },
+  steps: { type: 'number', integer: true, min: 5, max: 100000, describe: 'timed steps per measurement (default 50 perception; full 60, 20 from 50,000 subjects)' },
+  warmup: { type: 'number', integer: true, min: 0, max: 100000, describe: 'untimed steps first (default 30 perception; full 120, 20 from 50,000 subjects)' },
+  'heap-steps': { type: 'number', integer: true, min: 0, max: 1000000, describe: 'further steps over which heap growth is measured (default 1000; 300 perception and 60 full from 50,000; the issue\'s target is 10000)' },
   'reference-max': { type: 'number', integer: true, min: 0, max: 100000, describe: 'largest N for the O(n^2) reference (default 10000)' },
   'reference-steps': { type: 'number', integer: true, min: 1, max: 10000, describe: 'timed steps of the reference (default 10)' },
   seed: { type: 'number', integer: true, min: 0, max: 4294967295, describe: 'seed (default 1)' },
@@ -110,7 +110,8 @@ function runPerception(n: number, o: Options): Row {
   }
 
   const heapBefore = heapUsed();
-  for (let i = 0; i < o.heapSteps; i++) step();
+  const heapSteps = o.heapSteps ?? (n >= 50000 ? 300 : 1000);
+  for (let i = 0; i < heapSteps; i++) step();
   const heapAfter = heapUsed();
   return {
     workload: 'perception',
@@ -132,7 +133,7 @@ function runPerception(n: number, o: Options): Row {
     queryAgrees,
     cellM: r3(w.grid.cellM),
     heapUsedMB: mb(heapAfter),
-    heapSteps: o.heapSteps,
+    heapSteps,
     heapGrowthKB: Math.round((heapAfter - heapBefore) / 1024),
   };
 }
@@ -148,12 +149,17 @@ function runFull(n: number, o: Options): Row {
   const w = new FullWorkload(n, o.seed, { scene: o.scene });
   const buildMs = performance.now() - t0;
   const step = () => w.step();
-  for (let i = 0; i < o.fullWarmup; i++) step();
-  const s = stats(time(o.fullSteps, step));
+  // Large crowds take about half a second a step: fewer steps by default.
+  const big = n >= 50000;
+  const warmup = o.fullWarmup ?? (big ? 20 : 120);
+  const steps = o.fullSteps ?? (big ? 20 : 60);
+  const heapSteps = o.heapSteps ?? (big ? 60 : 1000);
+  for (let i = 0; i < warmup; i++) step();
+  const s = stats(time(steps, step));
   const cpu = lastCpuMsPerCall;
   const pop = w.people();
   const heapBefore = heapUsed();
-  for (let i = 0; i < o.heapSteps; i++) step();
+  for (let i = 0; i < heapSteps; i++) step();
   const heapAfter = heapUsed();
   return {
     workload: 'full',
@@ -162,7 +168,7 @@ function runFull(n: number, o: Options): Row {
     people: pop.people,
     subjects: pop.subjects,
     entities: pop.entities,
-    steps: o.fullSteps,
+    steps,
     msPerStepMedian: r3(s.median),
     msPerStepMin: r3(s.min),
     msPerStepP90: r3(s.p90),
@@ -172,7 +178,7 @@ function runFull(n: number, o: Options): Row {
     referenceMsPerStepMedian: null,
     buildMs: Math.round(buildMs),
     heapUsedMB: mb(heapAfter),
-    heapSteps: o.heapSteps,
+    heapSteps,
     heapGrowthKB: Math.round((heapAfter - heapBefore) / 1024),
   };
 }
@@ -183,9 +189,10 @@ interface Options {
   json: boolean;
   steps: number;
   warmup: number;
-  fullSteps: number;
-  fullWarmup: number;
-  heapSteps: number;
+  /** Undefined: chosen by the size of the run. */
+  fullSteps: number | undefined;
+  fullWarmup: number | undefined;
+  heapSteps: number | undefined;
   referenceMax: number;
   referenceSteps: number;
   seed: number;
@@ -213,9 +220,9 @@ function options(argv: string[]): Options | null {
     json: o.json === true,
     steps: (o.steps as number | undefined) ?? 50,
     warmup: (o.warmup as number | undefined) ?? 30,
-    fullSteps: (o.steps as number | undefined) ?? 60,
-    fullWarmup: (o.warmup as number | undefined) ?? 120,
-    heapSteps: (o['heap-steps'] as number | undefined) ?? 1000,
+    fullSteps: o.steps as number | undefined,
+    fullWarmup: o.warmup as number | undefined,
+    heapSteps: o['heap-steps'] as number | undefined,
     referenceMax: (o['reference-max'] as number | undefined) ?? 10000,
     referenceSteps: (o['reference-steps'] as number | undefined) ?? 10,
     seed: (o.seed as number | undefined) ?? 1,

@@ -1,6 +1,6 @@
 /**
  * `npm run calibrate -- --scenario street|busstop [--seconds S] [--seeds K] [--iterations N]
- * [--subjects K] [--progress]`: fits the inputs the paper does not give so that the simulated
+ * [--subjects K] [--start defaults|calibrated] [--progress]`: fits the inputs the paper does not give so that the simulated
  * outcome matches its tables (street: walking choice and look probabilities, fallback weights and
  * draw averages against Table 2; bus stop: waiting choice and look probabilities and durations
  * per zone x type against Table 1), by damped multiplicative updates (src/report/calibration.ts).
@@ -15,6 +15,7 @@ import { fileURLToPath } from 'node:url';
 import type { SimConfig } from '../sim/config/config-schema';
 import { configWith, mergeConfig } from '../sim/config/defaults';
 import { sceneNames } from '../sim/scene/scene-registry';
+import { calibratedDefaults } from '../report/calibrated-defaults';
 import { busstopDistance, busstopPatch, busstopStart, streetDistance, streetPatch, streetStart, updateBusstop, updateStreet } from '../report/calibration';
 import { poolTable1, poolTable2 } from '../report/pool-results';
 import { poolSources } from '../report/street-sources';
@@ -30,6 +31,7 @@ const SPEC: Record<string, OptionSpec> = {
   seeds: { type: 'number', integer: true, min: 1, max: 64, describe: 'seeds 1..K per iteration (default 2)' },
   iterations: { type: 'number', integer: true, min: 1, max: 100, describe: 'update iterations (default 8)' },
   subjects: { type: 'number', integer: true, min: 1, max: 10000, describe: 'subjects (default the scene\'s: 16 street, 9 bus stop)' },
+  start: { type: 'string', choices: ['defaults', 'calibrated'], describe: 'starting point: the defaults (default) or the current data/calibrated/<scenario>.json (warm start)' },
   workers: { type: 'number', integer: true, min: 1, max: 64, describe: 'worker threads (default min(2, cores))' },
   progress: { type: 'boolean', describe: 'show progress even when stderr is not a terminal' },
   help: { type: 'boolean', describe: 'show this help' },
@@ -91,7 +93,8 @@ async function main(argv: string[]): Promise<number> {
     const file0 = out;
     for (const sig of ['SIGINT', 'SIGTERM'] as const) process.once(sig, () => { file0.abort(); process.exit(130); });
     const base = configWith({ scene, ...(subjects !== undefined ? { crowd: { subjects } } : {}) });
-    let cfg: SimConfig = scene === 'street' ? streetStart(base) : busstopStart(base);
+    const warm = o.start === 'calibrated';
+    let cfg: SimConfig = warm ? (mergeConfig(base, calibratedDefaults(scene)) as SimConfig) : scene === 'street' ? streetStart(base) : busstopStart(base);
     pool = new MeasurePool(workers);
     const showBar = o.progress === true || process.stderr.isTTY === true;
     const measure = async (c: SimConfig, label: string): Promise<RunMeasure[]> => {

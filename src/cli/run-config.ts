@@ -5,6 +5,7 @@ import { defaultConfig, mergeConfig } from '../sim/config/defaults';
 import { validateConfig } from '../sim/config/validate-config';
 import { calibratedPreset } from '../report/calibrated-defaults';
 import { UsageError } from './cli-args';
+import { sceneNames } from '../sim/scene/scene-registry';
 import nonePreset from '../../data/presets/none.json';
 import paperPreset from '../../data/presets/paper.json';
 import randomPreset from '../../data/presets/random.json';
@@ -71,7 +72,15 @@ export interface RunConfigInput {
  */
 export function buildRunConfig(input: RunConfigInput): SimConfig {
   let cfg: unknown = mergeConfig(defaultConfig(), presetPatch(input.preset ?? 'calibrated'));
-  if (input.configFile !== undefined) cfg = mergeConfig(cfg, readConfigFile(input.configFile));
+  if (input.configFile !== undefined) {
+    const file = readConfigFile(input.configFile);
+    // A scene named in the file must exist, even though --scenario then picks the scene to run.
+    const named = file !== null && typeof file === 'object' ? (file as Record<string, unknown>).scene : undefined;
+    if (named !== undefined && !(typeof named === 'string' && sceneNames().includes(named))) {
+      throw new UsageError(`--config ${input.configFile}: scene: got ${JSON.stringify(named)}; expected one of ${sceneNames().join(', ')}`);
+    }
+    cfg = mergeConfig(cfg, file);
+  }
   const flags: Record<string, unknown> = { scene: input.scene };
   if (input.seed !== undefined) flags.seed = input.seed;
   if (input.subjects !== undefined) flags.crowd = { subjects: input.subjects };

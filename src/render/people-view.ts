@@ -2,7 +2,7 @@ import { OVERLAY_BASE_H } from './layout-view';
 import { Group, MeshBasicMaterial, MeshLambertMaterial, RingGeometry, type BufferGeometry } from 'three';
 import { Gender } from '../sim/world/entity-kind';
 import { Flag, type World } from '../sim/world/world';
-import { writeHiddenMatrix, writeYawPitchMatrix } from './coords';
+import { writeYawPitchMatrix } from './coords';
 import { InstancedPool } from './instanced-pool';
 import { Palette, linearRgb } from './palette';
 import {
@@ -196,12 +196,14 @@ export class PeopleView {
         const eh = neckH + sp * a + cp * b;
         const ez = z - sn * cp * a + sn * sp * b + c * cc;
         writeYawPitchMatrix(eyes, nE++ * 16, ex, eh, ez, ey, ep, s, s, s);
-        if (l > 0.02) writeYawPitchMatrix(lids, nL * 16, ex, eh, ez, hy, hp, s, s * Math.min(1, l), s);
-        else writeHiddenMatrix(lids, nL * 16);
-        lidsC[nL * 3] = skin[0] * 0.92;
-        lidsC[nL * 3 + 1] = skin[1] * 0.92;
-        lidsC[nL * 3 + 2] = skin[2] * 0.92;
-        nL++;
+        // Only closing lids are instanced (most of the time every lid is open: nothing to draw).
+        if (l > 0.02) {
+          writeYawPitchMatrix(lids, nL * 16, ex, eh, ez, hy, hp, s, s * Math.min(1, l), s);
+          lidsC[nL * 3] = skin[0] * 0.92;
+          lidsC[nL * 3 + 1] = skin[1] * 0.92;
+          lidsC[nL * 3 + 2] = skin[2] * 0.92;
+          nL++;
+        }
       }
       if (f & Flag.subject) writeYawPitchMatrix(markers, nMk++ * 16, x, OVERLAY_BASE_H, z, 0, 0, s, 1, s);
     }

@@ -1,4 +1,4 @@
-import type { BufferGeometry } from 'three';
+import { Color, type BufferGeometry } from 'three';
 import { box, cylinder, merge, sphere } from './part-geometry';
 import { Palette } from './palette';
 
@@ -79,7 +79,17 @@ export function torsoGeometry(detail: FigureDetail = 'high'): BufferGeometry {
  */
 export function headGeometry(female: boolean, detail: FigureDetail = 'high'): BufferGeometry {
   const hair = female ? 0x5a3b2a : 0x3a2e26;
-  const [w, h] = detail === 'high' ? [10, 7] : [6, 4];
+  if (detail === 'low') {
+    const low = [
+      box(0.2, 0.21, 0.19, 0xffffff, 0.005, 0.13, 0),
+      box(0.05, 0.045, 0.034, 0xffffff, 0.115, 0.118, 0),
+      box(0.19, 0.08, 0.21, hair, -0.015, 0.255, 0),
+      box(0.05, 0.2, 0.21, hair, -0.085, 0.16, 0),
+    ];
+    if (female) low.push(box(0.06, 0.2, 0.2, hair, -0.1, 0.03, 0));
+    return merge(low);
+  }
+  const [w, h] = [10, 7];
   const parts = [
     cylinder(0.05, 0.055, 0.06, 0xffffff, 0, -0.01, 0, detail === 'high' ? 8 : 4),
     sphere(0.115, 0xffffff, 0, 0.135, 0, w, h),
@@ -92,7 +102,14 @@ export function headGeometry(female: boolean, detail: FigureDetail = 'high'): Bu
 
 /** One eye: a white ball with a dark pupil on its +X side, centred on the origin. */
 export function eyeGeometry(detail: FigureDetail = 'high'): BufferGeometry {
-  if (detail === 'low') return merge([box(0.04, 0.04, 0.04, Palette.eyeWhite), box(0.012, 0.022, 0.022, Palette.pupil, 0.021, 0, 0)]);
+  if (detail === 'low') {
+    // One box, its front (+X) face painted as the pupil: 12 triangles.
+    const g = box(0.045, 0.04, 0.04, Palette.eyeWhite);
+    const col = g.getAttribute('color');
+    const dark = new Color(Palette.pupil);
+    for (let i = 0; i < 6; i++) col.setXYZ(i, dark.r, dark.g, dark.b);
+    return merge([g]);
+  }
   return merge([sphere(0.028, Palette.eyeWhite, 0, 0, 0, 7, 5), sphere(0.0145, Palette.pupil, 0.02, 0, 0, 5, 3)]);
 }
 

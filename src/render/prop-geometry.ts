@@ -1,6 +1,6 @@
 import type { BufferGeometry } from 'three';
 import { CylinderGeometry } from 'three';
-import { box, cylinder, merge, painted, sphere } from './part-geometry';
+import { box, cylinder, merge, painted } from './part-geometry';
 import { Palette } from './palette';
 
 /**
@@ -74,16 +74,20 @@ export function binGeometry(): BufferGeometry {
 /** A street lamp in metres for unit height: pole and a lantern on top (symmetric, so any yaw reads). */
 export function lampGeometry(): BufferGeometry {
   return merge([
-    cylinder(0.02, 0.03, 0.94, Palette.lamp, 0, 0, 0, 8),
-    cylinder(0.05, 0.03, 0.02, Palette.lamp, 0, 0.92, 0, 8),
-    cylinder(0.06, 0.045, 0.05, Palette.lampLight, 0, 0.94, 0, 8),
-    cylinder(0.015, 0.07, 0.015, Palette.lamp, 0, 0.99, 0, 8),
+    cylinder(0.02, 0.03, 0.94, Palette.lamp, 0, 0, 0, 6),
+    cylinder(0.05, 0.03, 0.02, Palette.lamp, 0, 0.92, 0, 6),
+    cylinder(0.06, 0.045, 0.05, Palette.lampLight, 0, 0.94, 0, 6),
+    cylinder(0.015, 0.07, 0.015, Palette.lamp, 0, 0.99, 0, 6),
   ]);
 }
 
 /** A picket (bollard) in metres for unit height. */
 export function picketGeometry(): BufferGeometry {
-  return merge([cylinder(0.07, 0.075, 0.92, Palette.picket, 0, 0, 0, 10), sphere(0.075, Palette.picket, 0, 0.92, 0, 10, 6), cylinder(0.078, 0.078, 0.06, 0xd9c26b, 0, 0.74, 0, 10)]);
+  return merge([
+    cylinder(0.07, 0.075, 0.92, Palette.picket, 0, 0, 0, 8),
+    cylinder(0.035, 0.07, 0.06, Palette.picket, 0, 0.92, 0, 8),
+    cylinder(0.078, 0.078, 0.06, 0xd9c26b, 0, 0.74, 0, 8),
+  ]);
 }
 
 /** A car: lower body (white: the instance colour paints it), cabin with glass, wheels. Unit box. */

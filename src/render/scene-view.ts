@@ -4,6 +4,7 @@ import type { SceneDefinition } from '../sim/scene/scene-schema';
 import type { World } from '../sim/world/world';
 import { AttentionAreaHelper } from './attention-area-helper';
 import { BlindConeHelper } from './blind-cone-helper';
+import { BusDoorsView } from './bus-doors-view';
 import { CameraRig } from './camera-rig';
 import { GazeLinesView } from './gaze-lines-view';
 import type { GazeReasonTracker } from './gaze-reason-tracker';
@@ -54,6 +55,7 @@ export class SceneView {
   readonly gazeLines = new GazeLinesView();
   readonly targetHighlight = new GazeTargetHighlight();
   readonly selection = new SelectionMarker();
+  readonly busDoors = new BusDoorsView();
   readonly overlays: Record<OverlayName, OverlayHelper>;
   private layout: LayoutView | null = null;
   private readonly frameData: OverlayFrame;
@@ -77,7 +79,7 @@ export class SceneView {
       'attention-areas': new AttentionAreaHelper(),
       'potential-targets': new PotentialTargetHelper(),
     };
-    this.scene.add(this.props.group, this.people.group, this.gazeLines.object, this.targetHighlight.object, this.selection.object);
+    this.scene.add(this.props.group, this.busDoors.group, this.people.group, this.gazeLines.object, this.targetHighlight.object, this.selection.object);
     for (const name of OVERLAY_NAMES) this.scene.add(this.overlays[name].object);
     this.frameData = {
       world: null as unknown as World,
@@ -103,6 +105,7 @@ export class SceneView {
     this.people.seatedHeightM = seated;
     this.gazeLines.seatedHeightM = seated;
     this.rig.seatedHeightM = seated;
+    this.busDoors.offsetsM = scene.vehicles.buses?.doorOffsetsM ?? [];
     this.scene.add(this.layout.object);
     const road = scene.layout.road;
     const roadMid = (road.yMin + road.yMax) / 2;
@@ -133,6 +136,7 @@ export class SceneView {
     f.potentialTargets = frame.potentialTargets;
     fillOverlaySlots(w, frame.selectedSlot, f.subjects, f.selected);
     this.props.update(w);
+    this.busDoors.update(w);
     this.people.update(w);
     this.gazeLines.update(w, frame.reasons, frame.selectedSlot);
     this.targetHighlight.update(w);
@@ -148,6 +152,16 @@ export class SceneView {
     this.stats.drawCalls = info.calls;
     this.stats.triangles = info.triangles;
     this.stats.people = this.people.people;
+  }
+
+  /** Names of every drawable object of the scene, drawn or not: a fixed set, whatever the crowd. */
+  layerNames(): string[] {
+    const out: string[] = [];
+    this.scene.traverse((o) => {
+      const m = o as Partial<Mesh & LineSegments>;
+      if (m.isMesh || m.isLineSegments) out.push(o.name || o.type);
+    });
+    return out.sort();
   }
 
   /**
@@ -170,6 +184,7 @@ export class SceneView {
   dispose(): void {
     this.layout?.dispose();
     this.props.dispose();
+    this.busDoors.dispose();
     this.people.dispose();
     this.gazeLines.dispose();
     this.targetHighlight.dispose();

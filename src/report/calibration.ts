@@ -99,7 +99,7 @@ export function desiredStreetTimes(src: StreetSources): { category: Record<WalkC
 
 /**
  * One street update from the pooled measurement: each category's look and choice scaled (half
- * each, in log terms) by desired/measured time of that category, each fallback weight by
+ * each, in log terms; the part look cannot take above 1 goes to choice) by desired/measured time of that category, each fallback weight by
  * desired/measured time of that direction (desiredStreetTimes), and the draw averages toward the
  * paper's mean durations. Damped by `rate`; every value stays a probability.
  */
@@ -111,8 +111,12 @@ export function updateStreet(cfg: SimConfig, t2: Table2Result, src: StreetSource
   const table = c.walking.table;
   for (const cat of WALK_CATEGORIES) {
     const k = factor(want.category[cat], (src.near[cat] + src.far[cat]) / tot, rate);
-    table[cat].choice = table[cat].choice * Math.sqrt(k);
-    table[cat].look = r4(clamp(table[cat].look * Math.sqrt(k), 0.01, 1));
+    // Half of the correction (in log terms) goes to look, half to choice; what look cannot take
+    // because it would exceed 1 goes to choice too (a category already looked at whenever picked
+    // can only gain by being picked more often).
+    const kl = Math.min(Math.sqrt(k), 1 / Math.max(table[cat].look, 1e-4));
+    table[cat].choice = table[cat].choice * (k / kl);
+    table[cat].look = r4(clamp(table[cat].look * kl, 0.01, 1));
   }
   const choices: Record<string, number> = {};
   for (const cat of WALK_CATEGORIES) choices[cat] = table[cat].choice;
@@ -185,24 +189,29 @@ export function busstopStart(cfg: SimConfig): SimConfig {
 }
 
 /**
- * One bus-stop update per zone x type with enough exposure (>= minExposureS in the pooled runs):
- * look and choice scaled toward the paper's share (a share of 0 sets look to 0), and the duration
- * range (min, avg, max together) scaled toward the paper's average.
+ * One bus-stop update per zone x type with enough exposure (>= minExposureS in the pooled runs).
+ * A cell's share is the looked-at part of the time its targets were picked (exposure, see
+ * idle-gaze-system.ts), so its odds are the look probability's odds times the ratio of look to
+ * aversion durations: the look's odds are scaled by the paper's share odds over the measured ones
+ * (damped by `rate`); a share of 0 or 1 sets look to 0 or 1. The duration range (min, avg, max
+ * together) is scaled toward the paper's average. Choice probabilities are kept (they set how
+ * often a cell's targets are picked, which the paper does not give as a share of time).
  */
-export function updateBusstop(cfg: SimConfig, t1: Table1Result, rate = 0.6, minExposureS = 10): SimConfig {
+export function updateBusstop(cfg: SimConfig, t1: Table1Result, rate = 0.8, minExposureS = 10): SimConfig {
   const c = cloneJson(cfg);
   const paper = paperTable1();
+  const odds = (p: number) => p / (1 - p);
   for (const cell of t1.cells) {
     const row = c.waiting.table[cell.zone][cell.type];
     const p = paper.find((x) => x.zone === cell.zone && x.type === cell.type)!;
-    if (p.share === 0) {
-      row.look = 0;
-      continue;
+    if (p.share <= 0 || p.share >= 1) {
+      row.look = p.share <= 0 ? 0 : 1;
+    } else if (cell.share !== null && cell.exposureS >= minExposureS) {
+      const m = clamp(cell.share, 0.005, 0.995);
+      const l = clamp(row.look, 0.005, 0.995);
+      const o = odds(l) * (odds(p.share) / odds(m)) ** rate;
+      row.look = r4(clamp(o / (1 + o), 0.01, 0.99));
     }
-    if (cell.share === null || cell.exposureS < minExposureS) continue;
-    const k = factor(p.share, cell.share, rate, 0.01);
-    row.look = r4(clamp(row.look * Math.sqrt(k), 0.01, 1));
-    row.choice = row.choice * Math.sqrt(k);
     if (cell.meanDurationS !== null && p.avgDurationS !== null && cell.durationsCounted >= 3) {
       const s = clamp((p.avgDurationS / cell.meanDurationS) ** rate, 0.5, 2);
       row.minS = r4(row.minS * s);
@@ -210,16 +219,15 @@ export function updateBusstop(cfg: SimConfig, t1: Table1Result, rate = 0.6, minE
       row.maxS = r4(Math.min(3600, row.maxS * s));
     }
   }
-  let m = 0;
-  for (const zn of ZONE_NAMES) for (const ty of ['object', 'person'] as const) m = Math.max(m, c.waiting.table[zn][ty].choice);
-  for (const zn of ZONE_NAMES) for (const ty of ['object', 'person'] as const) {
-    const row = c.waiting.table[zn][ty];
-    row.choice = r4(Math.max(1e-4, row.choice / m));
-  }
   return c;
 }
 
-/** Distance of a bus-stop outcome: exposure-weighted mean |share - paper| plus a tenth of the mean relative duration error of cells with >= 30 s. */
+/**
+ * Distance of a bus-stop outcome: exposure-weighted mean |share - paper|, plus a tenth of the mean
+ * relative duration error of cells with >= 30 s, plus a tenth of the fraction of those cells
+ * further than 5 percentage points from the paper (so that the best iteration meets the target
+ * in every cell rather than on average).
+ */
 export function busstopDistance(t1: Table1Result): number {
   let s = 0, n = 0;
   for (const c of t1.cells) {
@@ -227,7 +235,8 @@ export function busstopDistance(t1: Table1Result): number {
     n++;
     s += c.meanDurationRelDiff === null ? 1 : Math.abs(c.meanDurationRelDiff);
   }
-  return (t1.weightedShareDiff ?? 1) + 0.1 * (n > 0 ? s / n : 0);
+  const outside = t1.qualifying > 0 ? (t1.qualifying - t1.withinShare) / t1.qualifying : 1;
+  return (t1.weightedShareDiff ?? 1) + 0.1 * (n > 0 ? s / n : 0) + 0.1 * outside;
 }
 
 /** The waiting inputs of a configuration as the partial configuration written to data/calibrated/busstop.json. */

@@ -85,6 +85,7 @@ export function formatReport(r: TraceReport): string {
       ),
     );
     out.push(`Cells with >= ${t1.minExposureS} s present: ${t1.withinShare} of ${t1.qualifying} within 5 pp of the paper; largest difference ${t1.maxShareDiff === null ? '-' : `${(t1.maxShareDiff * 100).toFixed(1)} pp`}; exposure-weighted mean difference ${t1.weightedShareDiff === null ? '-' : `${(t1.weightedShareDiff * 100).toFixed(1)} pp`}`);
+    out.push('"present": seconds a target of the cell was the subject\'s single picked target of interest (the gaze that followed: the look, or the aversion after a declined look); see data/README.md, "Report mapping".');
   }
   const s1 = r.study1;
   out.push('', `Study 1 observations: per subject, mean glance duration at targets and distinct targets (run split into ${STUDY1_WINDOWS} windows)`);

@@ -6,7 +6,7 @@ import type { SceneDefinition } from './scene/scene-schema';
 import type { SimContext, SimSystem } from './sim-context';
 import type { NeighbourIndex } from './spatial/neighbour-index';
 import { UniformGrid } from './spatial/uniform-grid';
-import { World } from './world/world';
+import { World, WorldSnapshot } from './world/world';
 import { CrowdSystem } from './crowd/crowd-system';
 import { IdleGazeSystem } from './behaviour/idle-gaze-system';
 import { RealisationSystem } from './realisation/realisation-system';
@@ -14,6 +14,21 @@ import { RealisationSystem } from './realisation/realisation-system';
 export interface SimulationOptions {
   /** Neighbour index to use; defaults to the uniform grid (BruteForceIndex is the reference it equals). */
   index?: NeighbourIndex;
+  /**
+   * Make each step all-or-nothing for the world: the world is saved before each step and put back
+   * if a system throws, so observers keep the last completed step. Costs one copy of the world per
+   * step, so it is skipped while the world holds more than `guardMaxEntities` slots (default 20,000).
+   */
+  guardSteps?: boolean;
+  guardMaxEntities?: number;
+}
+
+/** Thrown by `Simulation.step` when a system fails; the world is the last completed step when `restored`. */
+export class SimulationStepError extends Error {
+  constructor(override readonly cause: unknown, readonly stepIndex: number, readonly restored: boolean) {
+    super(`simulation step ${stepIndex} failed${restored ? ' (world restored to the last completed step)' : ''}: ${cause instanceof Error ? cause.message : String(cause)}`);
+    this.name = 'SimulationStepError';
+  }
 }
 
 /**
@@ -31,6 +46,9 @@ export class Simulation {
   readonly realisation: RealisationSystem;
   private readonly systems: SimSystem[];
   private finished = false;
+  private readonly guard: boolean;
+  private readonly guardMax: number;
+  private readonly backup = new WorldSnapshot();
 
   constructor(config: SimConfig, scene: SceneDefinition, options: SimulationOptions = {}) {
     const cfg = parseConfig(config);
@@ -46,6 +64,8 @@ export class Simulation {
       stepIndex: 0,
       dt: 1 / cfg.stepHz,
     };
+    this.guard = options.guardSteps ?? false;
+    this.guardMax = options.guardMaxEntities ?? 20000;
     this.crowd = new CrowdSystem(this.ctx);
     this.gaze = new IdleGazeSystem(this.ctx);
     this.realisation = new RealisationSystem(this.ctx);
@@ -75,12 +95,25 @@ export class Simulation {
   /** Advances one fixed step of 1 / stepHz simulated seconds. */
   step(): void {
     const ctx = this.ctx;
-    ctx.stepIndex++;
-    ctx.time = ctx.stepIndex * ctx.dt;
-    this.crowd.update(ctx);
-    ctx.index.rebuild(ctx.world);
-    this.gaze.update(ctx);
-    this.realisation.update(ctx);
+    const guarded = this.guard && ctx.world.count <= this.guardMax;
+    if (guarded) ctx.world.saveTo(this.backup);
+    try {
+      ctx.stepIndex++;
+      ctx.time = ctx.stepIndex * ctx.dt;
+      this.crowd.update(ctx);
+      ctx.index.rebuild(ctx.world);
+      this.gaze.update(ctx);
+      this.realisation.update(ctx);
+    } catch (err) {
+      const failed = ctx.stepIndex;
+      if (guarded) {
+        ctx.world.restore(this.backup);
+        ctx.stepIndex--;
+        ctx.time = ctx.stepIndex * ctx.dt;
+        ctx.index.rebuild(ctx.world);
+      }
+      throw new SimulationStepError(err, failed, guarded);
+    }
   }
 
   /** Advances by whole steps until `seconds` more simulated seconds have passed. */

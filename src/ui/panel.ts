@@ -142,7 +142,7 @@ export class Panel {
   /** Shows the model's values in every field (after a preset, reset, import or restart). */
   private refreshFields(): void {
     for (const [path, w] of this.widgets) w.show(this.model.valueAt(path));
-    this.banner.update(this.model.pendingRestart());
+    this.banner.update(this.replay ? [] : this.model.pendingRestart());
   }
 
   private commit(spec: FieldSpec, raw: string): void {
@@ -157,7 +157,7 @@ export class Panel {
   }
 
   private afterChange(pending: string[]): void {
-    this.banner.update(pending);
+    this.banner.update(this.replay ? [] : pending);
     this.persist();
   }
 
@@ -362,6 +362,12 @@ export class Panel {
     this.configBeforeReplay = before;
     this.showImportMessage(null);
     this.replay = replay;
+    this.banner.update([]);
+    // The chart shows the replayed trace's statistics.
+    this.stats.reset(replay.trace.situation);
+    for (const g of replay.trace.gazes) this.stats.addGaze(g);
+    for (const x of replay.trace.exposures) this.stats.add({ type: 'exposure', agent: x.agent, time: x.time, exposureS: x.exposureS });
+    this.drawChart();
     this.host.startReplay({ world: replay.world, config: replay.trace.config });
     this.timeline.open(replay.source.durationS, `'${file.name}': ${replay.source.subjects.length} subjects, ${replay.trace.gazes.length} gazes`);
     this.root.classList.add('replaying');
@@ -395,7 +401,8 @@ export class Panel {
   }
 
   private drawChart(): void {
-    const title = this.stats.situation === 'walking' ? 'Share of gaze time per target (Table 2 without camera)' : 'Share of presence time looked at (Table 1)';
+    const what = this.stats.situation === 'walking' ? 'Share of gaze time per target (Table 2 without camera)' : 'Share of presence time looked at (Table 1)';
+    const title = this.replay ? `Replayed trace: ${what.charAt(0).toLowerCase()}${what.slice(1)}` : what;
     this.chart.draw(this.stats.rows(), title, this.stats.gazes);
   }
 }

@@ -47,7 +47,7 @@ export function calibratedPatches(files: Record<string, unknown> = CALIBRATED_FI
   return out;
 }
 
-/** The patch of a preset for a scene, or null when there is none (no calibration for the scene yet). */
+/** The patch of a preset for a scene, or null when there is none (no calibration for the scene yet). The calibrated preset holds every scene's calibration, the given scene's winning. */
 export function presetPatch(name: PresetName, scene: string, calibrated = calibratedPatches()): Record<string, unknown> | null {
   switch (name) {
     case 'paper':
@@ -57,8 +57,12 @@ export function presetPatch(name: PresetName, scene: string, calibrated = calibr
     case 'random':
       return stripAnnotations(randomJson) as Record<string, unknown>;
     case 'calibrated': {
-      const p = calibrated[scene];
-      return p ? { behaviour: 'model', ...p } : null;
+      // The scene's own calibration first, the other scenes' after (they touch disjoint sections: walking, waiting).
+      const names = Object.keys(calibrated).sort((a, b) => (a === scene ? -1 : b === scene ? 1 : a.localeCompare(b)));
+      if (!names.includes(scene)) return null;
+      let out: Record<string, unknown> = {};
+      for (const n of names.reverse()) out = mergeConfig(out, calibrated[n]);
+      return { ...out, behaviour: 'model' };
     }
   }
 }

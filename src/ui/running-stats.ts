@@ -1,6 +1,7 @@
 import table1Json from '../../data/paper/table1.json';
 import table2Json from '../../data/paper/table2.json';
 import type { GazeEvent, SimEvent, Situation } from '../sim/events/gaze-event';
+import { isCensored, table2RowOf } from '../report/table2-mapping';
 
 /** One row of the live statistics: simulated gaze-time share and mean duration beside the paper's. */
 export interface StatsRow {
@@ -14,8 +15,8 @@ export interface StatsRow {
   paperMeanS: number | null;
 }
 
-/** The street rows: Table 2 without the camera row (renormalised, MODEL.md) plus "other" objects, which Table 2 has no row for. */
-const STREET_ROWS = ['sameGender', 'oppositeGender', 'shops', 'cars', 'other', 'ground', 'otherSide', 'unknown'] as const;
+/** The street rows: Table 2 without the camera row (renormalised, MODEL.md). */
+const STREET_ROWS = ['sameGender', 'oppositeGender', 'shops', 'cars', 'ground', 'otherSide', 'unknown'] as const;
 
 interface Table2Row { row: string; label: string; share: number; avgS: number | null }
 interface Table1Cell { zone: string; type: string; share: number; avgDurationS: number | null }
@@ -25,15 +26,13 @@ const T1 = (table1Json as { cells: Table1Cell[] }).cells;
 const CAMERA = T2.find((r) => r.row === 'camera')?.share ?? 0;
 
 /**
- * The street row of a gaze: an entity on the far side of the road counts as "other side" (as in
- * the report), an entity otherwise by its walking category, the ground and other-side directions
- * as themselves, and ahead, left, right and random directions as "unknown" (no visible target).
+ * The street row of a gaze, with the report's mapping (src/report/table2-mapping.ts): the far
+ * side of the street and the other-side fallback as "other side", persons by gender, shops,
+ * cars and buses, the ground; other objects and the ahead, left, right and random directions
+ * as "unknown".
  */
-export function streetRowOf(g: Pick<GazeEvent, 'direction' | 'targetType' | 'farSide'>): string {
-  if (g.direction === 'entity') return g.farSide ? 'otherSide' : g.targetType;
-  if (g.direction === 'ground') return 'ground';
-  if (g.direction === 'otherSide') return 'otherSide';
-  return 'unknown';
+export function streetRowOf(g: GazeEvent): string {
+  return table2RowOf(g) ?? 'unknown';
 }
 
 /**
@@ -44,6 +43,9 @@ export function streetRowOf(g: Pick<GazeEvent, 'direction' | 'targetType' | 'far
 export class RunningStats {
   private readonly timeS = new Map<string, number>();
   private readonly count = new Map<string, number>();
+  /** Time and count of the gazes whose duration is complete (not cut by the subject leaving or the run ending), for mean durations. */
+  private readonly fullS = new Map<string, number>();
+  private readonly fullN = new Map<string, number>();
   private readonly exposureS = new Map<string, number>();
   private total = 0;
   situation: Situation;
@@ -56,6 +58,8 @@ export class RunningStats {
     this.situation = situation;
     this.timeS.clear();
     this.count.clear();
+    this.fullS.clear();
+    this.fullN.clear();
     this.exposureS.clear();
     this.total = 0;
   }
@@ -66,11 +70,16 @@ export class RunningStats {
     else if (e.type === 'exposure') for (const [k, v] of Object.entries(e.exposureS)) this.exposureS.set(k, (this.exposureS.get(k) ?? 0) + v);
   }
 
-  addGaze(g: GazeEvent | Pick<GazeEvent, 'direction' | 'targetType' | 'farSide' | 'start' | 'end' | 'situation'>): void {
+  addGaze(g: GazeEvent): void {
+    if (g.direction === 'none') return;
     const key = this.situation === 'walking' ? streetRowOf(g) : g.direction === 'entity' ? g.targetType : 'fallback';
     const d = Math.max(0, g.end - g.start);
     this.timeS.set(key, (this.timeS.get(key) ?? 0) + d);
     this.count.set(key, (this.count.get(key) ?? 0) + 1);
+    if (!isCensored(g)) {
+      this.fullS.set(key, (this.fullS.get(key) ?? 0) + d);
+      this.fullN.set(key, (this.fullN.get(key) ?? 0) + 1);
+    }
     this.total += d;
   }
 
@@ -84,15 +93,15 @@ export class RunningStats {
   /** The rows for the chart, in the paper's order. */
   rows(): StatsRow[] {
     const mean = (k: string) => {
-      const n = this.count.get(k) ?? 0;
-      return n > 0 ? (this.timeS.get(k) ?? 0) / n : null;
+      const n = this.fullN.get(k) ?? 0;
+      return n > 0 ? (this.fullS.get(k) ?? 0) / n : null;
     };
     if (this.situation === 'walking') {
       return STREET_ROWS.map((key) => {
         const p = T2.find((r) => r.row === key);
         return {
           key,
-          label: p?.label ?? (key === 'other' ? 'Other objects' : key),
+          label: p?.label ?? key,
           share: this.total > 0 ? (this.timeS.get(key) ?? 0) / this.total : null,
           meanS: mean(key),
           count: this.count.get(key) ?? 0,

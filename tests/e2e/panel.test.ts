@@ -112,6 +112,10 @@ describe('panel (e2e)', () => {
   it('an invalid edit is refused at the field; a malformed configuration import shows the error and changes nothing', async () => {
     const page = await b.open('?scene=street', SMALL);
     const before = await runningConfig(page);
+    // Every field is there, with a tooltip giving its unit and source.
+    const titles = await page.$$eval('#panel input[data-path], #panel select[data-path]', (els) => els.map((e) => [e.getAttribute('data-path'), e.getAttribute('title') ?? '']));
+    expect(titles.length).toBeGreaterThan(200);
+    for (const [path, title] of titles) expect(title, String(path)).toMatch(/Default from: (the paper|an outside source|our assumption)/);
 
     await setField(page, 'perception.zones.socialM', '-2');
     const field = page.locator('#panel input[data-path="perception.zones.socialM"]');
@@ -146,13 +150,14 @@ describe('panel (e2e)', () => {
     const page = await b.open('?scene=street', SMALL);
     await setField(page, 'walking.table.cars.look', '0.3');
     await setField(page, 'seed', '77');
+    // The seed waits for a restart; the link carries the panel's configuration, pending values included.
     await expect.poll(() => page.locator('#panel-restart-banner').isVisible()).toBe(true);
-    await page.locator('#panel-restart').click({ force: true });
-    await expect.poll(async () => (await runningConfig(page)).seed).toBe(77);
     await page.locator('#panel-share').click({ force: true });
     await expect.poll(() => page.evaluate(() => location.hash)).toMatch(/^#config=[A-Za-z0-9_-]+$/);
     const link = await page.evaluate(() => location.href);
-    const expected = await runningConfig(page);
+    const expected = await page.evaluate(() => (window as unknown as { __idleGazePanel: { model: { config: SimConfig } } }).__idleGazePanel.model.config);
+    expect(expected.seed).toBe(77);
+    expect((await runningConfig(page)).seed).not.toBe(77);
     await page.evaluate(() => localStorage.clear());
     await page.close();
 
@@ -160,21 +165,23 @@ describe('panel (e2e)', () => {
     try {
       const p2 = await fresh.newPage();
       await p2.setViewportSize(SMALL.viewport);
-      await p2.goto(link, { waitUntil: 'load' });
-      await p2.waitForFunction(() => window.__idleGaze !== undefined, undefined, { timeout: 30_000 });
+      await p2.goto(link, { waitUntil: 'load', timeout: 60_000 });
+      await p2.waitForFunction(() => window.__idleGaze !== undefined, undefined, { timeout: 60_000 });
       await p2.evaluate(() => window.__idleGaze!.ready);
+      // The fresh page runs the linked configuration (restarted at once for the seed).
       expect(await runningConfig(p2)).toEqual(expected);
       expect(await p2.locator('#panel [data-path="walking.table.cars.look"]').inputValue()).toBe('0.3');
       expect(await p2.locator('#panel [data-path="seed"]').inputValue()).toBe('77');
 
       const p3 = await fresh.newPage();
-      await p3.goto(`${link.split('#')[0]}#config=eyJ3YWxraW5nIjp7InRhYmxlIjp7ImNhcnMiOnsibG9vayI6OX19fX0`, { waitUntil: 'load' });
-      await p3.waitForFunction(() => window.__idleGaze !== undefined, undefined, { timeout: 30_000 });
+      await p3.setViewportSize(SMALL.viewport);
+      await p3.goto(`${link.split('#')[0]}#config=eyJ3YWxraW5nIjp7InRhYmxlIjp7ImNhcnMiOnsibG9vayI6OX19fX0`, { waitUntil: 'load', timeout: 60_000 });
+      await p3.waitForFunction(() => window.__idleGaze !== undefined, undefined, { timeout: 60_000 });
       await p3.evaluate(() => window.__idleGaze!.ready);
       const notice = p3.locator('#panel-notices [data-key="link"]');
       await expect.poll(() => notice.textContent()).toMatch(/shared link was ignored[\s\S]*walking\.table\.cars\.look: got 9/);
-      // The stored state of this context (from p2) stays; the tampered link changed nothing.
-      expect((await runningConfig(p3)).walking.table.cars.look).not.toBe(9);
+      // The tampered link changed nothing: this context's stored state (from p2) applies.
+      expect(await runningConfig(p3)).toEqual(expected);
     } finally {
       await fresh.close();
     }
@@ -184,15 +191,15 @@ describe('panel (e2e)', () => {
     const page = await b.open('?scene=street', SMALL);
     await setField(page, 'memory.spanS', '4');
     await expect.poll(async () => (await runningConfig(page)).memory.spanS).toBe(4);
-    await page.reload({ waitUntil: 'load' });
-    await page.waitForFunction(() => window.__idleGaze !== undefined);
+    await page.reload({ waitUntil: 'load', timeout: 60_000 });
+    await page.waitForFunction(() => window.__idleGaze !== undefined, undefined, { timeout: 60_000 });
     await page.evaluate(() => window.__idleGaze!.ready);
     expect((await runningConfig(page)).memory.spanS).toBe(4);
     expect(await page.locator('#panel [data-path="memory.spanS"]').inputValue()).toBe('4');
 
     await page.evaluate(() => localStorage.setItem('idle-gaze-sandbox:panel', '{"format":"idle-gaze-panel","version":1,"diff":{"memory":{"spanS":-5}}}'));
-    await page.reload({ waitUntil: 'load' });
-    await page.waitForFunction(() => window.__idleGaze !== undefined);
+    await page.reload({ waitUntil: 'load', timeout: 60_000 });
+    await page.waitForFunction(() => window.__idleGaze !== undefined, undefined, { timeout: 60_000 });
     await page.evaluate(() => window.__idleGaze!.ready);
     await expect.poll(() => page.locator('#panel-notices [data-key="storage"]').textContent()).toMatch(/stored panel state was ignored[\s\S]*memory\.spanS: got -5/);
     expect((await runningConfig(page)).memory.spanS).toBe(10);

@@ -34,3 +34,14 @@ describe('trace export in chunks', () => {
     expect(text.endsWith('999,')).toBe(true);
   });
 });
+
+describe('trace export pieces stay small', () => {
+  it('long track columns are split into runs, and the bytes are still canonical', () => {
+    const t = fixtureTrace();
+    const n = 10_000;
+    t.tracks.subjects[0] = { agent: 1, t: Array.from({ length: n }, (_, i) => i / 10), x: Array(n).fill(1.5), y: Array(n).fill(0), bodyYaw: Array(n).fill(0.25), torsoYaw: Array(n).fill(0), headYaw: Array(n).fill(0), headPitch: Array(n).fill(0), eyeYaw: Array(n).fill(0), eyePitch: Array(n).fill(0), lid: Array(n).fill(0) };
+    const pieces = [...traceJsonParts(t)];
+    expect(pieces.join('')).toBe(serializeTrace(t));
+    expect(Math.max(...pieces.map((p) => p.length))).toBeLessThan(4096 * 8);
+  });
+});

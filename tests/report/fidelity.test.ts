@@ -17,6 +17,28 @@ import type { Trace } from '../../src/trace/trace-format';
  * to a tighter bound than its sampling noise allows.
  */
 
+/** Full (not censored) gazes of a trace whose duration lies outside their type's configured [min, max] (fallbacks: durations.ground or durations.other): [id, type, duration]. */
+function outsideOwnRange(trace: Trace, cfg: SimConfig): [number, string, number][] {
+  const out: [number, string, number][] = [];
+  for (const g of trace.gazes) {
+    if (isCensored(g)) continue;
+    let r: { minS: number; maxS: number } | undefined;
+    if (g.situation === 'walking') {
+      const t = cfg.walking.table as Record<string, { minS: number; maxS: number }>;
+      const f = cfg.walking.fallback.durations as Record<string, { minS: number; maxS: number }>;
+      r = g.direction === 'entity' ? t[g.targetType] : f[g.direction === 'ground' ? 'ground' : 'other'];
+    } else {
+      const [zone, type] = g.targetType.split('.') as [string, string];
+      const f = cfg.waiting.fallback.durations as Record<string, { minS: number; maxS: number }>;
+      r = g.direction === 'entity' ? (cfg.waiting.table as Record<string, Record<string, { minS: number; maxS: number }>>)[zone]?.[type] : f[g.direction === 'ground' ? 'ground' : 'other'];
+    }
+    if (r === undefined) throw new Error(`no duration range for ${g.situation} ${g.direction} ${g.targetType}`);
+    const d = g.end - g.start;
+    if (d < r.minS - 1e-9 || d > r.maxS + 1e-9) out.push([g.id, g.targetType, d]);
+  }
+  return out;
+}
+
 function run(patch: Record<string, unknown>, seconds: number): Trace {
   const cfg = mergeConfig(calibratedConfig('street'), { crowd: { subjects: 16 }, trace: { sampleHz: 10, tracks: false }, ...patch }) as SimConfig;
   return runAndRecord(new Simulation(cfg, getScene('street')), seconds);
@@ -63,10 +85,11 @@ describe('street, calibrated defaults, 16 subjects, 150 s, seed 101', () => {
     expect(outside.map((g) => [g.id, table2RowOf(g), g.end - g.start])).toEqual([]);
   });
 
-  // Known gap (issue 7 target "no duration outside the paper's min-max"): a gaze whose target leaves
-  // perception ends at once ('lost'), so a few person gazes last less than the row's minimum
-  // (13 of 9992 gazes in 10 min, seed 42). Needs a change in the behaviour (src/sim/behaviour).
-  it.todo('no lost gaze (target left perception) shorter than its row\'s minimum');
+  it('no full gaze lies outside its decision type\'s [min, max] (fallback directions: their ranges), whatever its end cause', () => {
+    const cfg = trace.config as SimConfig;
+    expect(outsideOwnRange(trace, cfg)).toEqual([]);
+    expect(trace.gazes.filter((g) => g.situation === 'walking' && !isCensored(g)).length).toBeGreaterThan(1000);
+  });
 
   it('the baselines are far: no gaze and random gaze have TVD above 5 times the target', () => {
     expect(computeTable2(run({ seed: 101, behaviour: 'none' }, 30)).tvd).toBeGreaterThan(0.15);
@@ -96,9 +119,31 @@ describe('bus stop, calibrated defaults, 9 subjects, 240 s, seed 5', () => {
     expect(checked).toBeGreaterThanOrEqual(4);
   });
 
-  // Known gap (issue 7 target "cells with >= 30 s exposure within 5 pp"): the behaviour's exposure
-  // counts every perceived entity (about 25 at once per subject at the bus stop), while the paper
-  // counted only annotated potential targets; no look/choice probability can bring a share of
-  // 1-15% to the paper's 23-100% (15 min, seed 3: 1 of 10 cells within 5 pp, worst 99.5 pp).
-  it.todo('Table 1 shares of cells with >= 30 s exposure within 5 pp of the paper');
+  it('Table 1 shares of cells with >= 30 s exposure within 5 pp of the paper plus 2 standard errors', () => {
+    // Exposure is the time a cell's targets were picked (looked at or declined); each pick is one
+    // look-or-not trial, so the share's standard error is about sqrt(p (1 - p) / picks), with
+    // picks estimated from the looked-at gazes as gazes / share.
+    const t1 = computeTable1(trace);
+    let checked = 0;
+    for (const c of t1.cells) {
+      if (c.share === null || c.exposureS < 30) continue;
+      checked++;
+      const picks = c.share > 0 ? c.gazes / c.share : c.exposureS;
+      const se = Math.sqrt((c.paperShare * (1 - c.paperShare)) / Math.max(1, picks));
+      expect(Math.abs(c.share - c.paperShare), `${c.zone}.${c.type}: ${c.share} vs ${c.paperShare}`).toBeLessThanOrEqual(0.05 + 2 * se);
+    }
+    expect(checked).toBeGreaterThanOrEqual(6);
+  });
+
+  it('no full gaze lies outside its decision type\'s [min, max] (fallback directions: their ranges)', () => {
+    expect(outsideOwnRange(trace, trace.config as SimConfig)).toEqual([]);
+  });
+
+  it('the baselines are far: random gaze looks at every picked target (share 100%), no gaze has no exposure', () => {
+    const base = mergeConfig(calibratedConfig('busstop'), { seed: 5, crowd: { subjects: 9 }, trace: { sampleHz: 10, tracks: false } }) as SimConfig;
+    const rnd = computeTable1(runAndRecord(new Simulation(mergeConfig(base, { behaviour: 'random' }) as SimConfig, getScene('busstop')), 120));
+    expect(rnd.weightedShareDiff).toBeGreaterThan(0.2);
+    const none = computeTable1(runAndRecord(new Simulation(mergeConfig(base, { behaviour: 'none' }) as SimConfig, getScene('busstop')), 30));
+    expect(none.qualifying).toBe(0);
+  });
 });

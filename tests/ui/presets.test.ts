@@ -39,6 +39,9 @@ describe('presets (data/presets/*.json overlaid on the defaults)', () => {
     expect(calibratedPatch({ walking: { updateHz: 5 }, fit: { distance: 0.1 } })).toEqual({ walking: { updateHz: 5 } });
     expect(calibratedPatch({ fit: 1 })).toBeNull();
     expect(presetPatch('calibrated', 'street', calibratedPatches({ '../../data/calibrated/street.json': { config: { memory: { spanS: 4 } } } }))).toEqual({ behaviour: 'model', memory: { spanS: 4 } });
+    const both = calibratedPatches({ 'x/street.json': { config: { walking: { updateHz: 5 }, memory: { spanS: 4 } } }, 'x/busstop.json': { config: { waiting: { updateHz: 2 }, memory: { spanS: 6 } } } });
+    expect(presetPatch('calibrated', 'street', both)).toEqual({ behaviour: 'model', walking: { updateHz: 5 }, waiting: { updateHz: 2 }, memory: { spanS: 4 } });
+    expect(presetPatch('calibrated', 'busstop', both)).toMatchObject({ memory: { spanS: 6 } });
     expect(presetPatch('calibrated', 'busstop', {})).toBeNull();
   });
 

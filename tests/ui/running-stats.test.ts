@@ -16,15 +16,28 @@ describe('running statistics for the live chart', () => {
     expect(rows.get('shops')!.share).toBe(0);
     expect(rows.get('shops')!.meanS).toBeNull();
     expect(rows.get('cars')!.paperShare).toBeCloseTo(0.09 / 0.93, 12);
+    expect([...rows.keys()]).toEqual(['sameGender', 'oppositeGender', 'shops', 'cars', 'ground', 'otherSide', 'unknown']);
     expect(rows.get('ground')!.paperMeanS).toBe(1.5);
     expect(s.gazes).toBe(3);
   });
 
-  it('street rows: far-side entities count as other side; ahead/left/right/random as unknown', () => {
-    expect(streetRowOf({ direction: 'entity', targetType: 'shops', farSide: true })).toBe('otherSide');
-    expect(streetRowOf({ direction: 'entity', targetType: 'shops', farSide: false })).toBe('shops');
-    expect(streetRowOf({ direction: 'otherSide', targetType: 'otherSide', farSide: false })).toBe('otherSide');
-    for (const d of ['ahead', 'left', 'right', 'random'] as const) expect(streetRowOf({ direction: d, targetType: d, farSide: false })).toBe('unknown');
+  it("street rows follow the report's mapping: far side -> other side, other objects and ahead/left/right/random -> unknown", () => {
+    const g = (p: Partial<Parameters<typeof streetRowOf>[0]>) => gazeRecord({ id: 0, agent: 1, start: 0, end: 1, ...p });
+    expect(streetRowOf(g({ direction: 'entity', targetType: 'shops', targetKind: 'shop', farSide: true }))).toBe('otherSide');
+    expect(streetRowOf(g({ direction: 'entity', targetType: 'shops', targetKind: 'shop' }))).toBe('shops');
+    expect(streetRowOf(g({ direction: 'entity', targetType: 'other', targetKind: 'lamp' }))).toBe('unknown');
+    expect(streetRowOf(g({ direction: 'otherSide', targetType: 'otherSide' }))).toBe('otherSide');
+    for (const d of ['ahead', 'left', 'right', 'random'] as const) expect(streetRowOf(g({ direction: d, targetType: d }))).toBe('unknown');
+  });
+
+  it('mean durations leave out gazes cut by the subject leaving or the run ending', () => {
+    const s = new RunningStats('walking');
+    s.addGaze(gazeRecord({ id: 0, agent: 1, start: 0, end: 1, direction: 'ground' }));
+    s.addGaze(gazeRecord({ id: 1, agent: 1, start: 1, end: 1.2, direction: 'ground', endCause: 'subject-left' }));
+    const ground = s.rows().find((r) => r.key === 'ground')!;
+    expect(ground.meanS).toBe(1);
+    expect(ground.count).toBe(2);
+    expect(ground.share).toBe(1);
   });
 
   it('bus stop: looked share = gaze time / presence time per zone and type (Table 1)', () => {

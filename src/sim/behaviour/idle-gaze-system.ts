@@ -39,10 +39,21 @@ const NO_TYPE = 255;
  * priority plus approaching entities, and, if no gaze is running, decide: pick one target by
  * choice probability (profile biases, memory excluded), look at it with its look probability and
  * a drawn duration, else fall back to a relative direction. During a gaze, watchfulness may cut it
- * for a newcomer. Every step: a gaze whose duration elapsed ends (at its planned end time), a gaze
- * whose target despawned or left the perception range ends as 'lost', and the next gaze is decided
- * at once from a fresh perception, so that a subject's gaze time has no gaps; the gaze point is
- * refreshed so that moving targets are tracked.
+ * for a newcomer, but never before the gaze's type minimum duration. Every step: a gaze whose
+ * duration elapsed ends (at its planned end time) and the next gaze is decided at once from a fresh
+ * perception, so that a subject's gaze time has no gaps; the gaze point is refreshed so that moving
+ * targets are tracked. A target that leaves the perception range keeps being tracked until the
+ * gaze's planned end (people keep looking at a passing car); a target that despawns leaves the
+ * gaze on its last known point until the planned end. So every model gaze lasts within its type's
+ * [min, max] unless the run ends or the subject leaves.
+ *
+ * Exposure (Table 1): per zone x type, the seconds a target of that type was the subject's single
+ * "target of possible interest" (paper, Section 4: picked by choice probability, then looked at or
+ * declined): the duration of the gaze that followed the pick, whether it was the look at the
+ * target or the aversion (fallback) after a declined look. So Table 1's share of a cell is the
+ * looked-at part of that time, the duration-weighted outcome of its Look Probability (the paper
+ * calls Table 1's "%" an example of Look Probability). Counting every potential target instead
+ * (about 12 at once at the bus stop) cannot reach the paper's shares: see data/README.md.
  *
  * Baselines: config.behaviour 'none' (no gaze at all) and 'random' (a uniformly random perceived
  * entity or a random direction, up included, for uniform(randomGaze.minS, maxS) seconds).
@@ -83,6 +94,10 @@ export class IdleGazeSystem implements SimSystem {
   private open = new Uint8Array(0);
   private tgtSlot = new Int32Array(0);
   private tgtUid = new Int32Array(0);
+  /** Simulated time (s) before which watchfulness may not cut the open gaze: start + its type's minimum duration. */
+  private minEnd = new Float64Array(0);
+  /** Decision-table type of the target picked for the open gaze (exposure), or NO_TYPE. */
+  private expType = new Uint8Array(0);
   /** Random direction relative to the body: cos/sin of yaw, cos/sin of pitch. */
   private rndCy = new Float64Array(0);
   private rndSy = new Float64Array(0);
@@ -196,6 +211,8 @@ export class IdleGazeSystem implements SimSystem {
     this.open = u(this.open);
     this.tgtSlot = i(this.tgtSlot);
     this.tgtUid = i(this.tgtUid);
+    this.minEnd = f(this.minEnd);
+    this.expType = u(this.expType);
     this.rndCy = f(this.rndCy);
     this.rndSy = f(this.rndSy);
     this.rndCp = f(this.rndCp);
@@ -263,8 +280,20 @@ export class IdleGazeSystem implements SimSystem {
         this.endGaze(ctx, s, 'elapsed', w.gazeEnd[s]!);
         ended = true;
       }
-      // A tracked target that despawned or left the perception range is lost.
-      if (w.gazeMode[s] === GM.entity && !this.targetInRange(w, s)) {
+      if (w.gazeMode[s] === GM.entity && this.tgtSlot[s]! >= 0 && !this.targetAlive(w, s)) {
+        if (this.open[s] === 1 && this.behaviour === 'model') {
+          // The target despawned: the gaze stays on its last known point until its planned end.
+          this.tgtSlot[s] = -1;
+          w.gazeTarget[s] = -1;
+        } else {
+          // Baseline 'random' (or no open gaze): a vanished target is lost.
+          if (this.open[s] === 1) {
+            this.endGaze(ctx, s, 'lost', ctx.time);
+            ended = true;
+          }
+          this.rest(w, s);
+        }
+      } else if (this.behaviour === 'random' && w.gazeMode[s] === GM.entity && !this.targetInRange(w, s)) {
         if (this.open[s] === 1) {
           this.endGaze(ctx, s, 'lost', ctx.time);
           ended = true;
@@ -285,6 +314,13 @@ export class IdleGazeSystem implements SimSystem {
     this.refreshPoint(w, s);
   }
 
+  /** Whether the tracked target still exists (same uid in its slot). */
+  private targetAlive(w: World, s: number): boolean {
+    const t = this.tgtSlot[s]!;
+    return t >= 0 && w.isActive(t) && w.uid[t] === this.tgtUid[s];
+  }
+
+  /** Whether the tracked target still exists and is within the perception range (random baseline). */
   private targetInRange(w: World, s: number): boolean {
     const t = this.tgtSlot[s]!;
     if (t < 0 || !w.isActive(t) || w.uid[t] !== this.tgtUid[s]) return false;
@@ -314,11 +350,6 @@ export class IdleGazeSystem implements SimSystem {
   private tick(ctx: SimContext, s: number): void {
     const set = this.set;
     this.perceiveInto(ctx, s, set, this.neighbours);
-    if (this.role[s] === Role.subject) {
-      // Exposure (Table 1): seconds during which entities of each type were perceived.
-      const b = s * MAX_TYPES;
-      for (let i = 0; i < set.count; i++) this.exposure[b + set.type[i]!]! += this.intervalS;
-    }
     if (this.behaviour === 'model' && this.open[s] === 1) this.watchTick(ctx, s);
     else if (this.behaviour === 'random' && this.open[s] === 1 && ctx.world.gazeMode[s] === GM.entity && set.indexOf(this.tgtSlot[s]!, this.tgtUid[s]!) < 0) {
       this.endGaze(ctx, s, 'lost', ctx.time);
@@ -333,23 +364,24 @@ export class IdleGazeSystem implements SimSystem {
     else if (this.behaviour === 'random') this.decideRandom(ctx, s);
   }
 
-  /** During a gaze: the target is lost if no longer perceived; a newcomer may interrupt (watchfulness). */
+  /**
+   * During a gaze: a newcomer may interrupt (watchfulness), never before the gaze's type minimum
+   * duration. A target no longer perceived (out of range or despawned) keeps its gaze; it then
+   * counts as a direction gaze (any newcomer is of higher priority).
+   */
   private watchTick(ctx: SimContext, s: number): void {
     const w = ctx.world;
     const set = this.set;
     let area = DIRECTION_AREA;
     let zone = DIRECTION_ZONE;
     if (w.gazeMode[s] === GM.entity) {
-      const i = set.indexOf(this.tgtSlot[s]!, this.tgtUid[s]!);
-      if (i < 0) {
-        this.endGaze(ctx, s, 'lost', ctx.time);
-        this.rest(w, s);
-        return;
+      const i = this.tgtSlot[s]! >= 0 ? set.indexOf(this.tgtSlot[s]!, this.tgtUid[s]!) : -1;
+      if (i >= 0) {
+        area = set.area[i]!;
+        zone = set.zone[i]!;
       }
-      area = set.area[i]!;
-      zone = set.zone[i]!;
     }
-    if (!this.watch.enabled) return;
+    if (!this.watch.enabled || ctx.time < this.minEnd[s]! - 1e-9) return;
     const k = findInterrupter(set, this.prev[s]!, this.prevCount[s]!, area, zone, this.watch);
     if (k < 0) return;
     if (!interrupts(this.rngs[s]!, ctx.time - w.gazeStart[s]!, this.watch)) return;
@@ -386,23 +418,26 @@ export class IdleGazeSystem implements SimSystem {
       if (rng.next() < lookP) {
         this.log.push(s, ctx.time, set.uid[interrupt]!, set.type[interrupt]!, 0, lookP, false, true, GM.entity, set.potentialCount);
         this.startEntityGaze(ctx, s, interrupt, 'interrupted', null, lookP, prof);
-        return;
+      } else {
+        const mode = chooseFallback(rng, this.fallback, true);
+        this.log.push(s, ctx.time, set.uid[interrupt]!, set.type[interrupt]!, 0, lookP, true, true, mode, set.potentialCount);
+        this.startFallback(ctx, s, mode, prof);
       }
-      const mode = chooseFallback(rng, this.fallback, true);
-      this.log.push(s, ctx.time, set.uid[interrupt]!, set.type[interrupt]!, 0, lookP, true, true, mode, set.potentialCount);
-      this.startFallback(ctx, s, mode, prof);
+      this.expType[s] = set.type[interrupt]!;
       return;
     }
     const c = chooseTarget(set, this.table, prof, rng, this.choice);
     if (c.index >= 0 && c.looked) {
       this.log.push(s, ctx.time, set.uid[c.index]!, set.type[c.index]!, c.choiceP, c.lookP, false, false, GM.entity, set.potentialCount);
       this.startEntityGaze(ctx, s, c.index, 'choice', c.choiceP, c.lookP, prof);
+      this.expType[s] = set.type[c.index]!;
       return;
     }
     const mode = chooseFallback(rng, this.fallback, c.index >= 0);
     if (c.index >= 0) this.log.push(s, ctx.time, set.uid[c.index]!, set.type[c.index]!, c.choiceP, c.lookP, true, false, mode, set.potentialCount);
     else this.log.push(s, ctx.time, 0, NO_TYPE, 0, 0, false, false, mode, set.potentialCount);
     this.startFallback(ctx, s, mode, prof);
+    this.expType[s] = c.index >= 0 ? set.type[c.index]! : NO_TYPE;
   }
 
   /** A fallback gaze in direction `mode` with a duration drawn from its range. */
@@ -410,6 +445,7 @@ export class IdleGazeSystem implements SimSystem {
     const r = fallbackDurations(this.fallback, mode);
     const dur = drawDuration(this.rngs[s]!, r.minS, r.maxS, r.avgS, this.distribution, prof.durationSkew, this.skewed);
     this.startDirectionGaze(ctx, s, mode, dur, 'fallback');
+    this.minEnd[s] = ctx.time + r.minS;
   }
 
   /** The random baseline: a uniformly random perceived entity (entityShare) or a random direction, up included. */
@@ -422,6 +458,7 @@ export class IdleGazeSystem implements SimSystem {
       const dur = uniform(rng, r.minS, r.maxS);
       this.log.push(s, ctx.time, set.uid[i]!, set.type[i]!, 1 / set.count, 1, false, false, GM.entity, set.count);
       this.beginEntity(ctx, s, i, dur, 'choice', 1 / set.count, 1);
+      this.expType[s] = set.type[i]!;
       return;
     }
     const yaw = uniform(rng, -r.yawRangeDeg, r.yawRangeDeg) * DEG;
@@ -440,6 +477,7 @@ export class IdleGazeSystem implements SimSystem {
     const tb = this.table;
     const dur = drawDuration(this.rngs[s]!, tb.minS[t]!, tb.maxS[t]!, tb.avgS[t]!, this.distribution, prof.durationSkew, this.skewed);
     this.beginEntity(ctx, s, i, dur, reason, choiceP, lookP);
+    this.minEnd[s] = ctx.time + tb.minS[t]!;
   }
 
   private beginEntity(ctx: SimContext, s: number, i: number, durS: number, reason: GazeReason, choiceP: number | null, lookP: number | null): void {
@@ -515,6 +553,8 @@ export class IdleGazeSystem implements SimSystem {
     };
     w.gazeStart[s] = gaze.start;
     w.gazeEnd[s] = gaze.end;
+    this.minEnd[s] = gaze.start;
+    this.expType[s] = NO_TYPE;
     this.open[s] = 1;
     this.gazes[s] = gaze;
     if (subject) ctx.events.emit({ type: 'gaze-start', gaze: { ...gaze, targetPoint: [...gaze.targetPoint] } });
@@ -530,6 +570,9 @@ export class IdleGazeSystem implements SimSystem {
     g.end = endS;
     g.endCause = cause;
     if (g.targetId !== null) this.memory.remember(s, g.targetId, endS + this.memorySpanS * this.profiles[this.profile[s]!]!.memoryScale);
+    const t = this.expType[s]!;
+    if (t !== NO_TYPE && this.sUid[s] !== 0) this.exposure[s * MAX_TYPES + t]! += endS - g.start;
+    this.expType[s] = NO_TYPE;
     if (this.role[s] === Role.subject) ctx.events.emit({ type: 'gaze-end', gaze: g });
   }
 
@@ -561,6 +604,8 @@ export class IdleGazeSystem implements SimSystem {
         w.gazePointH[s] = w.lookH[t]!;
         return;
       }
+      // The target despawned during the gaze: keep its last known point until the gaze ends.
+      if (this.open[s] === 1) return;
     }
     const body = w.bodyYaw[s]!;
     const fx = dcos(body);

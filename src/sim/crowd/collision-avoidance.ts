@@ -13,7 +13,8 @@ const SEPARATION_BAND_M = 0.3;
 
 /**
  * Collision avoidance between people: adds to acc[0], acc[1] a velocity correction (m/s) for the
- * person in `self` from the people in `nb` (other entities are skipped). Two parts:
+ * person in `self` (who keeps `comfort[self]` metres beyond contact) from the people in `nb`
+ * (other entities are skipped). Two parts:
  * - anticipation: for each neighbour, the time of closest approach at the current velocities; if
  *   it comes within the horizon and the predicted miss distance is under contact plus comfort,
  *   steer away from the predicted meeting point, more strongly the sooner it is (people slow and
@@ -21,9 +22,10 @@ const SEPARATION_BAND_M = 0.3;
  * - separation: a push away from anyone already closer than contact plus comfort plus a band.
  * A head-on case with no sideways offset is broken to the walker's right, deterministically.
  */
-export function avoidPeople(world: World, self: number, nb: NeighbourBuffer, comfortM: number, p: AvoidanceParams, acc: Float64Array): void {
+export function avoidPeople(world: World, self: number, nb: NeighbourBuffer, comfort: Float64Array, p: AvoidanceParams, acc: Float64Array): void {
   const { posX, posY, velX, velY, radius, flags } = world;
   const xi = posX[self]!, yi = posY[self]!, vxi = velX[self]!, vyi = velY[self]!, ri = radius[self]!;
+  const comfortM = comfort[self]!;
   let ax = 0, ay = 0;
   for (let k = 0; k < nb.count; k++) {
     const j = nb.ids[k]!;

@@ -44,6 +44,8 @@ export class CrowdSystem implements SimSystem {
   /** Slots [0, staticEnd) hold the layout's static objects (created first, never removed). */
   staticEnd = 0;
   private readonly crossingBusy: Uint8Array;
+  /** Goal yaw and largest turn of a waiter this step (turnToward's input), radians. */
+  private readonly turnIo = new Float64Array(2);
   private readonly openBus: Int32Array;
   private ctxRef: SimContext;
   private readonly removeVehicle = (slot: number): void => this.spawner.despawn(this.ctxRef, this.agents, slot);
@@ -56,11 +58,11 @@ export class CrowdSystem implements SimSystem {
     this.traffic = new VehicleTraffic(scene, this.layout, ctx.rng.stream('crowd:traffic'), ctx.dt);
     const g = scene.layout.ground, plan = this.layout.plan, pad = 2;
     const tileRows = Math.ceil(plan.tiles / plan.cols);
-    // Cells a little smaller than the sense radius: a query visits a few short row runs.
+    // Cells of the sense radius: a steering query visits three short row runs.
     this.people = new PeopleGrid(g.xMin - pad, g.yMin - pad, (plan.cols - 1) * plan.pitchX + g.xMax + pad, (tileRows - 1) * plan.pitchY + g.yMax + pad,
-      Math.max(0.5, scene.pedestrians.steering.senseRadiusM * 0.75));
+      Math.max(0.5, scene.pedestrians.steering.senseRadiusM), scene.pedestrians.steering.senseRadiusM);
     this.spawner = new CrowdSpawner(scene, this.layout, ctx.rng, cfg.profiles.femaleShare, this.people);
-    this.steering = new PedestrianSteering(scene, this.layout);
+    this.steering = new PedestrianSteering(scene, this.layout, ctx.dt);
     this.crossingBusy = new Uint8Array(Math.max(1, this.layout.plan.tiles * this.layout.crossXMin.length));
     this.openBus = new Int32Array(this.layout.plan.tiles).fill(-1);
     this.agents.grow(ctx.world.capacity);
@@ -123,27 +125,34 @@ export class CrowdSystem implements SimSystem {
     const w = ctx.world, a = this.agents, L = this.layout, dt = ctx.dt;
     a.grow(w.capacity);
     this.spawner.beginStep();
+    this.steering.beginStep();
     this.crossingBusy.fill(0);
     this.findOpenBuses(ctx);
-    const turn = ctx.scene.pedestrians.steering.turnRateDegS * DEG * dt;
+    const turnIo = this.turnIo;
+    turnIo[1] = ctx.scene.pedestrians.steering.turnRateDegS * DEG * dt;
+    const fs = ctx.scene.layout.farSide, farX0 = fs.xMin, farX1 = fs.xMax, farY0 = fs.yMin, farY1 = fs.yMax;
     this.people.rebuild(w, this.staticEnd);
     for (let i = this.staticEnd; i < w.count; i++) {
       if ((w.flags[i]! & Flag.active) === 0 || a.uid[i] !== w.uid[i]) continue;
       const role = a.role[i];
       if (role === Role.walker) {
-        const r = this.steering.step(w, a, this.people, this.traffic, i, dt, this.crossingBusy);
+        const r = this.steering.step(w, a, this.people, this.traffic, i, this.crossingBusy);
         if (r === WalkResult.arrived) {
           if (a.pathEnd[i] === PathEnd.wait) this.spawner.settle(ctx, a, i);
           else { this.spawner.despawn(ctx, a, i); continue; }
         }
         const t = a.tile[i]!;
-        const far = L.inFarSide(w.posX[i]! - L.originX[t]!, w.posY[i]! - L.originY[t]!);
+        // In the far-side region (L.inFarSide, inlined: no numbers passed, V8 would box them).
+        const fx = w.posX[i]! - L.originX[t]!, fy = w.posY[i]! - L.originY[t]!;
+        const far = fx >= farX0 && fx <= farX1 && fy >= farY0 && fy <= farY1;
         w.flags[i] = far ? w.flags[i]! | Flag.farSide : w.flags[i]! & ~Flag.farSide;
       } else if (role === Role.waiter) {
-        turnToward(w, i, a.restYaw[i]!, turn);
+        turnIo[0] = a.restYaw[i]!;
+        turnToward(w, i, turnIo);
         if (ctx.time >= a.waitUntil[i]!) this.spawner.maybeBoard(ctx, a, this.traffic, i, this.openBus);
       }
     }
+    this.steering.turnQueued(w);
     this.traffic.step(w, a, ctx.time, dt, this.crossingBusy, this.removeVehicle);
     this.spawner.serveBuses(ctx, a, this.traffic, this.staticEnd);
     this.spawner.topUp(ctx, a);

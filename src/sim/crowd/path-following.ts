@@ -29,13 +29,15 @@ export function currentTarget(a: CrowdAgents, slot: number, out: Float64Array): 
 }
 
 /**
- * Whether a walker at tile point (x, y) has reached its current target (see currentTarget, whose
- * results are in t): within `reachM` of it, or past the line through it across the segment.
- * Exact points need `exactReachM`.
+ * Whether a walker has reached its current target: `t` holds the target and segment direction
+ * written by currentTarget (t[0..3]), the walker's tile position (t[4], t[5], metres) and the
+ * reach radii (t[6] for ordinary points, t[7] for exact ones, metres). Reached when within the
+ * reach of the target, or, for ordinary points, past the line through it across the segment.
+ * Numbers go through `t` so that the hot loop passes none (V8 boxes numbers passed to calls).
  */
-export function reachedTarget(x: number, y: number, t: Float64Array, flags: number, reachM: number, exactReachM: number): boolean {
-  const dx = x - t[0]!, dy = y - t[1]!;
+export function reachedTarget(t: Float64Array, flags: number): boolean {
+  const dx = t[4]! - t[0]!, dy = t[5]! - t[1]!;
   const d2 = dx * dx + dy * dy;
-  if ((flags & PointFlag.exact) !== 0) return d2 < exactReachM * exactReachM;
-  return d2 < reachM * reachM || dx * t[2]! + dy * t[3]! >= 0;
+  if ((flags & PointFlag.exact) !== 0) return d2 < t[7]! * t[7]!;
+  return d2 < t[6]! * t[6]! || dx * t[2]! + dy * t[3]! >= 0;
 }

@@ -5,7 +5,7 @@ import type { World } from '../world/world';
 import { avoidPeople, separateHard, type AvoidanceParams } from './collision-avoidance';
 import { CrowdAgents, MAX_PATH_POINTS, PointFlag, Role } from './crowd-agents';
 import type { CrowdLayout } from './crowd-layout';
-import { avoidObstacles, pushOutOfObstacles, type ObstacleParams } from './obstacle-avoidance';
+import { AvoidIn, avoidObstacles, pushOutOfObstacles, type ObstacleParams } from './obstacle-avoidance';
 import { currentTarget, reachedTarget } from './path-following';
 import type { PeopleGrid } from './people-grid';
 import { StaticObstacles } from './static-obstacles';
@@ -34,13 +34,20 @@ export class PedestrianSteering {
   readonly obstacles: StaticObstacles;
   readonly walkable: WalkableArea;
   private readonly nb = new NeighbourBuffer(64);
-  private readonly target = new Float64Array(4);
+  /** Target scratch: currentTarget's t[0..3], then the walker's tile position and the reach radii (see reachedTarget). */
+  private readonly target = new Float64Array(8);
   private readonly acc = new Float64Array(2);
-  private readonly tmp = new Float64Array(2);
-  private readonly pos = new Float64Array(2);
+  /** Tile position and radius for pushOutOfObstacles. */
+  private readonly pos = new Float64Array(3);
+  private readonly avoidIn = new Float64Array(AvoidIn.size);
+  private readonly obsScratch = new Float64Array(StaticObstacles.SCRATCH);
+  /** turnToward's input (goal yaw, largest turn), radians. */
+  private readonly turn = new Float64Array(2);
+  /** Walkers whose body turns this step (see turnQueued), in walking order. */
+  private turnSlots = new Int32Array(256);
+  private turnCount = 0;
   private readonly avoid: AvoidanceParams;
   private readonly obst: ObstacleParams;
-  private readonly senseR: number;
   private readonly reachM: number;
   private readonly tau: number;
   private readonly maxFactor: number;
@@ -49,9 +56,9 @@ export class PedestrianSteering {
   /** Whether the other person in a hard contact moves too (walkers share the correction). */
   private readonly otherMoves = (j: number): boolean => this.agentsRef !== null && this.agentsRef.role[j] === Role.walker;
 
-  constructor(scene: SceneDefinition, private readonly layout: CrowdLayout) {
+  /** `dt`: the simulation's fixed step, seconds. */
+  constructor(scene: SceneDefinition, private readonly layout: CrowdLayout, private readonly dt: number) {
     const st = scene.pedestrians.steering;
-    this.senseR = st.senseRadiusM;
     this.avoid = { horizonS: st.horizonS, avoidGainMps: st.avoidGainMps, separationGainMps: st.separationGainMps };
     this.obst = { marginM: st.obstacleMarginM, gainMps: st.obstacleGainMps, lookAheadS: 0.7 };
     this.reachM = st.waypointReachM;
@@ -64,14 +71,18 @@ export class PedestrianSteering {
     const vmax = Math.max(scene.pedestrians.speed.maxMps, scene.subjects.speed?.maxMps ?? 0) * this.maxFactor;
     this.obstacles = new StaticObstacles(scene, this.obst.marginM + body + vmax * this.obst.lookAheadS + 0.05);
     this.walkable = new WalkableArea(scene, scene.pedestrians.body.radiusM);
+    this.target[6] = this.reachM;
+    this.target[7] = EXACT_REACH_M;
   }
 
   /**
    * Moves walker `i` by one step of `dt` seconds. Marks crossing c of its tile busy in
    * `crossingBusy` while it is on it. Returns WalkResult.arrived when it reached its final point.
+   * Numbers travel through scratch arrays, not call arguments (V8 would box each one passed).
    */
-  step(world: World, agents: CrowdAgents, people: PeopleGrid, traffic: VehicleTraffic, i: number, dt: number, crossingBusy: Uint8Array): number {
+  step(world: World, agents: CrowdAgents, people: PeopleGrid, traffic: VehicleTraffic, i: number, crossingBusy: Uint8Array): number {
     this.agentsRef = agents;
+    const dt = this.dt;
     const L = this.layout;
     const t = agents.tile[i]!;
     const ox = L.originX[t]!, oy = L.originY[t]!;
@@ -82,7 +93,8 @@ export class PedestrianSteering {
     // Path following, with the wait at the kerb.
     let flags = currentTarget(agents, i, tg);
     let hold = false;
-    while (reachedTarget(lx, ly, tg, flags, this.reachM, EXACT_REACH_M)) {
+    tg[4] = lx; tg[5] = ly;
+    while (reachedTarget(tg, flags)) {
       const k = agents.pathIdx[i]!;
       if (k >= agents.pathLen[i]! - 1) return WalkResult.arrived;
       if ((flags & PointFlag.crossWait) !== 0) {
@@ -111,10 +123,12 @@ export class PedestrianSteering {
     // People and objects.
     const acc = this.acc;
     acc[0] = 0; acc[1] = 0;
-    people.query(world, world.posX[i]!, world.posY[i]!, this.senseR, i, this.nb);
-    avoidPeople(world, i, this.nb, agents.comfort[i]!, this.avoid, acc);
+    people.queryAround(world, i, this.nb);
+    avoidPeople(world, i, this.nb, agents.comfort, this.avoid, acc);
     const r = world.radius[i]!;
-    avoidObstacles(this.obstacles, lx, ly, world.velX[i]!, world.velY[i]!, dvx, dvy, r, this.obst, acc, this.tmp);
+    const ai = this.avoidIn;
+    ai[0] = lx; ai[1] = ly; ai[2] = world.velX[i]!; ai[3] = world.velY[i]!; ai[4] = dvx; ai[5] = dvy; ai[6] = r;
+    avoidObstacles(this.obstacles, ai, this.obst, acc, this.obsScratch);
     dvx += acc[0]!; dvy += acc[1]!;
     const vmax = pref * this.maxFactor;
     let s2 = dvx * dvx + dvy * dvy;
@@ -133,9 +147,9 @@ export class PedestrianSteering {
     // Hard constraints: people, then objects, then sidewalks and crossings.
     separateHard(world, i, this.nb, this.otherMoves);
     const pos = this.pos;
-    pos[0] = world.posX[i]! - ox; pos[1] = world.posY[i]! - oy;
-    pushOutOfObstacles(this.obstacles, pos, r, this.tmp);
-    if (!this.walkable.contains(pos[0]!, pos[1]!)) { this.walkable.project(pos[0]!, pos[1]!, this.tmp); pos[0] = this.tmp[0]!; pos[1] = this.tmp[1]!; }
+    pos[0] = world.posX[i]! - ox; pos[1] = world.posY[i]! - oy; pos[2] = r;
+    pushOutOfObstacles(this.obstacles, pos, this.obsScratch);
+    if (!this.walkable.containsAt(pos)) this.walkable.projectAt(pos);
     world.posX[i] = pos[0]! + ox; world.posY[i] = pos[1]! + oy;
     lx = pos[0]!; ly = pos[1]!;
 
@@ -145,14 +159,43 @@ export class PedestrianSteering {
       if (c >= 0) crossingBusy[t * nCross + c] = 1;
     }
 
-    // The body turns toward the walking direction.
-    if (s2 > 0.04) turnToward(world, i, datan2(vy, vx), this.turnRate * dt);
+    // The body turns toward the walking direction: queued, done by turnQueued after every walker
+    // has moved (nobody's steering reads another's body facing, so the result is the same).
+    if (s2 > 0.04) {
+      if (this.turnCount === this.turnSlots.length) { const b = new Int32Array(this.turnSlots.length * 2); b.set(this.turnSlots); this.turnSlots = b; }
+      this.turnSlots[this.turnCount++] = i;
+    }
     return WalkResult.walking;
+  }
+
+  /** Start of a step: no body turns queued. */
+  beginStep(): void {
+    this.turnCount = 0;
+  }
+
+  /**
+   * Turns the body of every walker queued by `step` this step toward its velocity, at the bounded
+   * turn rate, in the order they walked. A loop of its own so that the deterministic datan2 is
+   * inlined here (inside `step` V8 would box its numbers, an allocation per walker).
+   */
+  turnQueued(world: World): void {
+    const tu = this.turn, slots = this.turnSlots;
+    tu[1] = this.turnRate * this.dt;
+    for (let k = 0; k < this.turnCount; k++) {
+      const i = slots[k]!;
+      tu[0] = datan2(world.velY[i]!, world.velX[i]!);
+      turnToward(world, i, tu);
+    }
+    this.turnCount = 0;
   }
 }
 
-/** Turns the body of `i` toward yaw `goal` (radians) by at most `maxStep` radians. */
-export function turnToward(world: World, i: number, goal: number, maxStep: number): void {
+/**
+ * Turns the body of `i` toward yaw io[0] (radians) by at most io[1] radians (numbers through `io`:
+ * V8 boxes numbers passed to calls).
+ */
+export function turnToward(world: World, i: number, io: Float64Array): void {
+  const goal = io[0]!, maxStep = io[1]!;
   const d = wrapAngle(goal - world.bodyYaw[i]!);
   world.bodyYaw[i] = wrapAngle(world.bodyYaw[i]! + (d > maxStep ? maxStep : d < -maxStep ? -maxStep : d));
 }

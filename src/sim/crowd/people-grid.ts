@@ -40,12 +40,17 @@ export class PeopleGrid {
   private slotCell = new Int32Array(0);
   private odd = new Int32Array(16);
   private oddCount = 0;
+  /** Query point and radius (scratch). */
+  private readonly q = new Float64Array(3);
+  /** Radius of `queryAround`, metres. */
+  readonly aroundM: number;
 
   /**
-   * Bounds (world metres) the people normally stay in and the cell edge (metres); about the
-   * query radius or a little less works well.
+   * Bounds (world metres) the people normally stay in, the cell edge (metres; about the query
+   * radius works well) and the radius of `queryAround` (metres).
    */
-  constructor(minX: number, minY: number, maxX: number, maxY: number, cellM: number) {
+  constructor(minX: number, minY: number, maxX: number, maxY: number, cellM: number, aroundM: number) {
+    this.aroundM = aroundM;
     if (!(cellM > 0) || !Number.isFinite(cellM)) throw new RangeError(`PeopleGrid cellM = ${String(cellM)}; expected a finite number of metres above 0`);
     if (!(maxX >= minX && maxY >= minY)) throw new RangeError(`PeopleGrid bounds [${minX}, ${maxX}] x [${minY}, ${maxY}]; expected min <= max`);
     this.cellM = cellM;
@@ -100,8 +105,26 @@ export class PeopleGrid {
 
   /** Clears `out`, then fills it with the people within `radiusM` of (x, y) except `self`, ascending. */
   query(world: World, x: number, y: number, radiusM: number, self: number, out: NeighbourBuffer): void {
+    const q = this.q;
+    q[0] = x; q[1] = y; q[2] = radiusM;
+    this.scan(world, self, out);
+  }
+
+  /**
+   * As `query` around the person in `self` (at its current position) with the radius given at
+   * construction: the steering call, which passes no numbers (V8 boxes numbers passed to calls).
+   */
+  queryAround(world: World, self: number, out: NeighbourBuffer): void {
+    const q = this.q;
+    q[0] = world.posX[self]!; q[1] = world.posY[self]!; q[2] = this.aroundM;
+    this.scan(world, self, out);
+  }
+
+  /** The query for the point and radius in q[0], q[1], q[2]. */
+  private scan(world: World, self: number, out: NeighbourBuffer): void {
     out.clear();
     const flags = world.flags;
+    const x = this.q[0]!, y = this.q[1]!, radiusM = this.q[2]!;
     const r2 = radiusM * radiusM;
     if (this.itemCount > 0 && r2 >= 0) {
       const pad = (Math.abs(x) + Math.abs(y) + radiusM) * 1e-9;

@@ -82,34 +82,30 @@ export class StaticObstacles {
     return r < 0 ? 0 : r >= this.rows ? this.rows - 1 : r;
   }
 
-  /**
-   * True if tile point (x, y) is certainly farther than `clearM` from obstacle `i`'s surface (by
-   * its bounding disc, with a hair of slack so that rounding never skips one that `closest` would
-   * put within `clearM`). Lets the callers skip `closest` for most of a cell's obstacles.
-   */
-  farFrom(i: number, x: number, y: number, clearM: number): boolean {
-    const dx = x - this.cx[i]!, dy = y - this.cy[i]!;
-    const b = this.bound[i]! + clearM + 1e-6;
-    return dx * dx + dy * dy > b * b;
-  }
-
   /** Cell holding tile point (x, y): its obstacles are cellItems[cellStart[c] .. cellStart[c+1]). */
   cellOf(x: number, y: number): number {
     return this.rowOf(y) * this.cols + this.colOf(x);
   }
 
+  /** Size of the scratch array `nearest`, `farFrom` and `cellAt` read and write. */
+  static readonly SCRATCH = 6;
+
   /**
-   * Closest point of obstacle `i` to tile point (x, y), written to out[0], out[1]; returns the
-   * signed distance from the point to the obstacle's surface (negative inside), metres.
+   * Nearest surface point of obstacle `i` to the tile point (q[0], q[1]): writes the point to q[2],
+   * q[3] and the signed distance from the query point to the surface (negative inside, metres) to
+   * q[4]. Inputs and outputs go through `q` so that a hot loop passes no numbers (which V8 would
+   * box on every call).
    */
-  closest(i: number, x: number, y: number, out: Float64Array): number {
+  nearest(i: number, q: Float64Array): void {
+    const x = q[0]!, y = q[1]!;
     const dx = x - this.cx[i]!, dy = y - this.cy[i]!;
     const r = this.radius[i]!;
     if (r > 0) {
       const d = Math.sqrt(dx * dx + dy * dy);
-      if (d < 1e-9) { out[0] = this.cx[i]! + r; out[1] = this.cy[i]!; return -r; }
-      out[0] = this.cx[i]! + (dx / d) * r; out[1] = this.cy[i]! + (dy / d) * r;
-      return d - r;
+      if (d < 1e-9) { q[2] = this.cx[i]! + r; q[3] = this.cy[i]!; q[4] = -r; return; }
+      q[2] = this.cx[i]! + (dx / d) * r; q[3] = this.cy[i]! + (dy / d) * r;
+      q[4] = d - r;
+      return;
     }
     const c = this.cos[i]!, s = this.sin[i]!;
     // Into the box frame: u along the facing, v across it.
@@ -126,8 +122,28 @@ export class StaticObstacles {
       const eu = u - cu, ev = v - cv;
       dist = Math.sqrt(eu * eu + ev * ev);
     }
-    out[0] = this.cx[i]! + cu * c - cv * s;
-    out[1] = this.cy[i]! + cu * s + cv * c;
-    return dist;
+    q[2] = this.cx[i]! + cu * c - cv * s;
+    q[3] = this.cy[i]! + cu * s + cv * c;
+    q[4] = dist;
+  }
+
+  /**
+   * True if tile point (q[0], q[1]) is certainly farther than q[5] metres from obstacle `i`'s
+   * surface (by its bounding disc, with a hair of slack so that rounding never skips one that
+   * `nearest` would put within that clearance). Lets callers skip `nearest` for most obstacles.
+   */
+  farFrom(i: number, q: Float64Array): boolean {
+    const dx = q[0]! - this.cx[i]!, dy = q[1]! - this.cy[i]!;
+    const b = this.bound[i]! + q[5]! + 1e-6;
+    return dx * dx + dy * dy > b * b;
+  }
+
+  /** Cell holding the tile point (q[0], q[1]) (as cellOf; numbers passed through `q`). */
+  cellAt(q: Float64Array): number {
+    let c = Math.floor((q[0]! - this.minX) / this.cellM);
+    let r = Math.floor((q[1]! - this.minY) / this.cellM);
+    c = c < 0 ? 0 : c >= this.cols ? this.cols - 1 : c;
+    r = r < 0 ? 0 : r >= this.rows ? this.rows - 1 : r;
+    return r * this.cols + c;
   }
 }

@@ -56,7 +56,7 @@ export class VehicleTraffic {
     for (let i = 0; i < cl.length; i++) this.carP[i] = Math.min(1, (layout.plan.carRatePerMin[i]! / 60) * dt);
     const b = scene.vehicles.buses;
     this.busLane = b ? layout.laneIndex.get(b.lane)! : -1;
-    this.nextBusAt = new Float64Array(T).fill(b ? b.firstAtS : Infinity);
+    this.nextBusAt = new Float64Array(T).fill(b ? b.firstAtS : 1e15) // 1e15 s: never (finite, so state scans stay clean);
     this.timing = { dwellS: b?.dwellS ?? 0, doorS: b?.doorS ?? 1 };
     this.openedBuses = new Int32Array(Math.max(1, T));
   }

@@ -39,6 +39,27 @@ export class WalkableArea {
     return false;
   }
 
+  /** As `contains` for the tile point (p[0], p[1]) (no numbers passed: V8 boxes them). */
+  containsAt(p: Float64Array): boolean {
+    const x = p[0]!, y = p[1]!;
+    for (let i = 0; i < this.n; i++) if (x >= this.xMin[i]! && x <= this.xMax[i]! && y >= this.yMin[i]! && y <= this.yMax[i]!) return true;
+    return false;
+  }
+
+  /** Moves the tile point (p[0], p[1]) to the nearest allowed point, in place (as `project`). */
+  projectAt(p: Float64Array): void {
+    const x = p[0]!, y = p[1]!;
+    let best = Infinity, bx = x, by = y;
+    for (let i = 0; i < this.n; i++) {
+      const px = x < this.xMin[i]! ? this.xMin[i]! : x > this.xMax[i]! ? this.xMax[i]! : x;
+      const py = y < this.yMin[i]! ? this.yMin[i]! : y > this.yMax[i]! ? this.yMax[i]! : y;
+      const d = (px - x) * (px - x) + (py - y) * (py - y);
+      if (d === 0) return;
+      if (d < best) { best = d; bx = px; by = py; }
+    }
+    p[0] = bx; p[1] = by;
+  }
+
   /** Moves tile point (x, y) to the nearest allowed point; writes out[0], out[1]. */
   project(x: number, y: number, out: Float64Array): void {
     let best = Infinity;

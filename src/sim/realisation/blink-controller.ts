@@ -4,7 +4,7 @@ import { uniform, type Rng } from '../random/rng-streams';
 import type { World } from '../world/world';
 import { drawInterBlinkInterval } from './inter-blink-interval';
 import type { RealisationParams } from './realisation-params';
-import type { RealisationState } from './realisation-state';
+import { NEVER_S, NO_PENDING_S, type RealisationState } from './realisation-state';
 
 /** Smoothstep on [0, 1]: 0 -> 1 with zero slope at both ends. */
 function smooth(u: number): number {
@@ -35,7 +35,7 @@ export class BlinkController {
       const at = headStartAt - p.blinkLeadS;
       state.pendingBlinkAt[slot] = at > time ? at : time;
     } else {
-      state.pendingBlinkAt[slot] = NaN;
+      state.pendingBlinkAt[slot] = NO_PENDING_S;
     }
   }
 
@@ -59,8 +59,8 @@ export class BlinkController {
    */
   update(world: World, state: RealisationState, slot: number, time: number, p: RealisationParams, emit: boolean, events: EventBus): void {
     const pending = state.pendingBlinkAt[slot]!;
-    if (pending === pending && time >= pending) {
-      state.pendingBlinkAt[slot] = NaN;
+    if (pending >= 0 && time >= pending) {
+      state.pendingBlinkAt[slot] = NO_PENDING_S;
       const busy = pending < state.blinkEnd[slot]! && pending >= state.blinkStart[slot]!;
       // Lids already closing for this shift (a blink began at most leadS earlier): it covers the shift.
       if (!(busy && state.blinkStart[slot]! >= pending - p.blinkLeadS)) this.start(world, state, slot, pending, 'gaze-shift', p, emit, events);
@@ -70,7 +70,10 @@ export class BlinkController {
       const end = state.blinkEnd[slot]!;
       if (end <= time) {
         this.start(world, state, slot, due > end ? due : end, 'spontaneous', p, emit, events);
-        state.nextSpontaneousAt[slot] = due + drawInterBlinkInterval(state.blinkRng[slot]!, p.spontaneousMeanS, p.refractoryS);
+        {
+          const next = drawInterBlinkInterval(state.blinkRng[slot]!, p.spontaneousMeanS, p.refractoryS);
+          state.nextSpontaneousAt[slot] = next >= NEVER_S ? NEVER_S : due + next;
+        }
       }
     }
     world.lid[slot] = this.lidAt(state, slot, time, p);
@@ -81,7 +84,7 @@ export class BlinkController {
     const rng = state.blinkRng[slot]!;
     const phase = rng.next();
     const interval = drawInterBlinkInterval(rng, p.spontaneousMeanS, p.refractoryS);
-    state.nextSpontaneousAt[slot] = interval === Infinity ? Infinity : time + phase * interval;
+    state.nextSpontaneousAt[slot] = interval >= NEVER_S ? NEVER_S : time + phase * interval;
   }
 
   private start(world: World, state: RealisationState, slot: number, t0: number, cause: BlinkCause, p: RealisationParams, emit: boolean, events: EventBus): void {

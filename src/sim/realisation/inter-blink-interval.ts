@@ -1,3 +1,4 @@
+import { NEVER_S } from './realisation-state';
 import type { Rng } from '../random/rng-streams';
 
 const LN2 = 0.6931471805599453;
@@ -33,7 +34,7 @@ export function dlog(x: number): number {
  * (our assumption). If `meanS <= refractoryS` the interval is `meanS` exactly; Infinity for rate 0.
  */
 export function drawInterBlinkInterval(rng: Rng, meanS: number, refractoryS: number): number {
-  if (meanS === Infinity) return Infinity;
+  if (meanS >= NEVER_S) return NEVER_S;
   if (meanS <= refractoryS) return meanS;
   const u = 1 - rng.next(); // (0, 1]
   return refractoryS - (meanS - refractoryS) * dlog(u);

@@ -1,3 +1,4 @@
+import { NEVER_S } from './realisation-state';
 import type { SimConfig } from '../config/config-schema';
 import { DEG } from '../math/det-math';
 
@@ -31,7 +32,7 @@ export interface RealisationParams {
   blinkShiftThreshold: number;
   blinkShiftProbability: number;
   blinkLeadS: number;
-  /** Mean interval between spontaneous blinks, seconds (Infinity when the rate is 0). */
+  /** Mean interval between spontaneous blinks, seconds (NEVER_S when the rate is 0). */
   spontaneousMeanS: number;
   refractoryS: number;
   blinkMinS: number;
@@ -69,7 +70,7 @@ export function realisationParams(cfg: SimConfig): RealisationParams {
     blinkShiftThreshold: r.blinks.gazeShiftThresholdDeg * DEG,
     blinkShiftProbability: r.blinks.gazeShiftProbability,
     blinkLeadS: r.blinks.leadS,
-    spontaneousMeanS: r.blinks.spontaneousPerMin > 0 ? 60 / r.blinks.spontaneousPerMin : Infinity,
+    spontaneousMeanS: r.blinks.spontaneousPerMin > 0 ? Math.min(60 / r.blinks.spontaneousPerMin, NEVER_S) : NEVER_S,
     refractoryS: r.blinks.refractoryS,
     blinkMinS: r.blinks.minDurationS,
     blinkMaxS: r.blinks.maxDurationS,

@@ -1,3 +1,12 @@
+/** "Long ago", seconds: finite markers keep the state free of NaN and Infinity (a scanner checks it). */
+export const NEVER_PAST_S = -1e9;
+/** "Never", seconds in the future. */
+export const NEVER_S = 1e15;
+/** No pending gaze-evoked blink (times are >= 0). */
+export const NO_PENDING_S = -1;
+/** An unset relative position/yaw: far from anything real, so the fast path is not taken. */
+export const UNSET_FAR = 1e30;
+
 import type { Rng } from '../random/rng-streams';
 
 /**
@@ -46,7 +55,7 @@ export class RealisationState {
   blinkEnd = new Float64Array(0);
   /** Lid closure when the current blink started (a blink that interrupts another starts from there). */
   blinkFrom = new Float64Array(0);
-  /** Start of a scheduled gaze-evoked blink, NaN if none. */
+  /** Start of a scheduled gaze-evoked blink, NO_PENDING_S (-1) if none. */
   pendingBlinkAt = new Float64Array(0);
   /** Scheduled time of the next spontaneous blink (renewal process clock). */
   nextSpontaneousAt = new Float64Array(0);
@@ -82,7 +91,7 @@ export class RealisationState {
     this.blinkStart = f64(this.blinkStart);
     this.blinkEnd = f64(this.blinkEnd);
     this.blinkFrom = f64(this.blinkFrom);
-    this.pendingBlinkAt = (() => { const b = new Float64Array(cap).fill(NaN); b.set(this.pendingBlinkAt); return b; })();
+    this.pendingBlinkAt = (() => { const b = new Float64Array(cap).fill(NO_PENDING_S); b.set(this.pendingBlinkAt); return b; })();
     this.nextSpontaneousAt = f64(this.nextSpontaneousAt);
     for (let i = this.blinkRng.length; i < cap; i++) this.blinkRng.push(null);
     this.capacity = cap;

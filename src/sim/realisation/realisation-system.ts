@@ -9,7 +9,7 @@ import { GazeDirection } from './gaze-direction';
 import { HeadController } from './head-controller';
 import { isMidBlink } from './realised-pose';
 import { realisationParams, type RealisationParams } from './realisation-params';
-import { RealisationState } from './realisation-state';
+import { NEVER_PAST_S, NO_PENDING_S, RealisationState, UNSET_FAR } from './realisation-state';
 import { drawSpeedClass } from './speed-class';
 import { TorsoController } from './torso-controller';
 
@@ -192,20 +192,20 @@ export class RealisationSystem implements SimSystem {
     st.lastGazeStart[slot] = world.gazeStart[slot]!;
     st.lastGazeMode[slot] = GazeMode.none;
     st.lastGazeTarget[slot] = -1;
-    st.headStartAt[slot] = -Infinity;
+    st.headStartAt[slot] = NEVER_PAST_S;
     st.headGoalYaw[slot] = world.torsoYaw[slot]! + world.headYaw[slot]!;
     st.headGoalPitch[slot] = world.headPitch[slot]!;
     st.torsoGoal[slot] = world.torsoYaw[slot]!;
     st.torsoVel[slot] = 0; st.headVelYaw[slot] = 0; st.headVelPitch[slot] = 0;
     st.gazeVelYaw[slot] = 0; st.gazeVelPitch[slot] = 0;
-    st.blinkStart[slot] = -Infinity;
-    st.blinkEnd[slot] = -Infinity;
+    st.blinkStart[slot] = NEVER_PAST_S;
+    st.blinkEnd[slot] = NEVER_PAST_S;
     st.blinkFrom[slot] = 0;
-    st.pendingBlinkAt[slot] = NaN;
-    st.lastRelX[slot] = NaN;
-    st.lastRelY[slot] = NaN;
-    st.lastRelH[slot] = NaN;
-    st.lastBodyYaw[slot] = NaN;
+    st.pendingBlinkAt[slot] = NO_PENDING_S;
+    st.lastRelX[slot] = UNSET_FAR;
+    st.lastRelY[slot] = UNSET_FAR;
+    st.lastRelH[slot] = UNSET_FAR;
+    st.lastBodyYaw[slot] = UNSET_FAR;
     this.blinks.initSpontaneous(st, slot, ctx.time, this.params);
   }
 }

@@ -270,7 +270,6 @@ export class UniformGrid implements NeighbourIndex {
         for (let row = r0; row <= r1; row++) {
           // A row of neighbouring cells is one contiguous run of items.
           const base = row * cols;
-          if (row === ((r0 + r1) >> 1)) continue;
           const begin = start[base + c0]!;
           const end = start[base + c1 + 1]!;
           if (ids.length < count + (end - begin)) ids = growIds(out, count + (end - begin), count);

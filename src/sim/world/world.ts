@@ -210,6 +210,46 @@ export class World {
     return n;
   }
 
+  /**
+   * Copies the whole world into `snap` (reusing its buffers once they are large enough), so that a
+   * step that fails half-way can be undone with `restore`. Cost: one memcpy per array.
+   */
+  saveTo(snap: WorldSnapshot): void {
+    const self = this as unknown as Record<string, unknown>;
+    for (const key of Object.keys(self)) {
+      const v = self[key];
+      if (!ArrayBuffer.isView(v)) continue;
+      const src = v as unknown as Float64Array;
+      let dst = snap.arrays.get(key) as Float64Array | undefined;
+      if (dst === undefined || dst.length !== src.length || dst.constructor !== src.constructor) {
+        dst = new (src.constructor as Float64ArrayConstructor)(src.length);
+        snap.arrays.set(key, dst);
+      }
+      dst.set(src);
+    }
+    snap.capacity = this.capacity;
+    snap.count = this.count;
+    snap.nextUid = this.nextUid;
+    snap.freeSlots = this.freeSlots.slice();
+    snap.streamKey = this.streamKey.slice(0, this.count);
+    snap.valid = true;
+  }
+
+  /** Puts back the state saved by `saveTo`. */
+  restore(snap: WorldSnapshot): void {
+    if (!snap.valid) throw new Error('World.restore: the snapshot holds no saved state');
+    const self = this as unknown as Record<string, unknown>;
+    if (this.capacity !== snap.capacity) {
+      for (const [key, saved] of snap.arrays) self[key] = new (saved.constructor as Float64ArrayConstructor)((saved as Float64Array).length);
+    }
+    for (const [key, saved] of snap.arrays) (self[key] as Float64Array).set(saved as Float64Array);
+    this.capacity = snap.capacity;
+    this.count = snap.count;
+    this.nextUid = snap.nextUid;
+    this.freeSlots = snap.freeSlots.slice();
+    this.streamKey = snap.streamKey.slice();
+  }
+
   /** Absolute head yaw (body + torso + head), radians. */
   headWorldYaw(slot: number): number {
     return this.bodyYaw[slot]! + this.torsoYaw[slot]! + this.headYaw[slot]!;
@@ -219,6 +259,17 @@ export class World {
   gazeWorldYaw(slot: number): number {
     return this.headWorldYaw(slot) + this.eyeYaw[slot]!;
   }
+}
+
+/** A saved copy of a World (see World.saveTo); its buffers are reused from one save to the next. */
+export class WorldSnapshot {
+  arrays = new Map<string, ArrayBufferView>();
+  capacity = 0;
+  count = 0;
+  nextUid = 1;
+  freeSlots: number[] = [];
+  streamKey: string[] = [];
+  valid = false;
 }
 
 /** What `World.add` needs to create an entity. `kind` is a code from entity-kind.ts. */

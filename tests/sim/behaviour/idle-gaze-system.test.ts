@@ -114,32 +114,46 @@ describe('IdleGazeSystem: the paper\'s idle-gaze behaviour for every subject', (
     }
   });
 
-  it('a gaze whose target despawns ends as lost at that step; its subject then rests', () => {
+  it('a gaze whose target despawns stays on its last known point until its planned end (elapsed)', () => {
     const h = harness('waiting', { waiting: { table: { social: { object: { look: 1, minS: 30, maxS: 30, avgS: 30 } } } } });
     const w = h.ctx.world;
     const s = addPerson(w, 0, 0, { subject: true });
     const lamp = addObject(w, 'lamp', 2, 0);
     h.run(2);
     expect(w.gazeMode[s]).toBe(GazeMode.entity);
+    const start = h.events.find((x) => x.type === 'gaze-start');
+    if (start?.type !== 'gaze-start') throw new Error('no gaze-start');
     w.remove(lamp);
     h.step();
-    const e = ends(h.events);
-    expect(e).toHaveLength(1);
-    expect(e[0]!.endCause).toBe('lost');
-    expect(e[0]!.end).toBeCloseTo(h.ctx.time, 12);
+    expect(ends(h.events)).toHaveLength(0);
     expect(w.gazeTarget[s]).toBe(-1);
+    expect(w.gazeMode[s]).toBe(GazeMode.entity);
+    expect([w.gazePointX[s], w.gazePointY[s]]).toEqual([2, 0]);
+    // A new entity in the reused slot is not tracked.
+    const other = addObject(w, 'bin', -1, 5);
+    h.run(1);
+    expect(w.gazeTarget[s]).not.toBe(other);
+    expect([w.gazePointX[s], w.gazePointY[s]]).toEqual([2, 0]);
+    h.run(30);
+    const e = ends(h.events);
+    expect(e[0]!.endCause).toBe('elapsed');
+    expect(e[0]!.end - e[0]!.start).toBeCloseTo(30, 9);
+    expect(e[0]!.id).toBe(start.gaze.id);
   });
 
-  it('a gaze whose target leaves the perception range ends as lost', () => {
-    const h = harness('waiting', { waiting: { table: { extra: { person: { look: 1, minS: 30, maxS: 30, avgS: 30 } } } }, watchfulness: { enabled: false } });
+  it('a gaze whose target leaves the perception range keeps tracking it until its planned end', () => {
+    const h = harness('waiting', { waiting: { table: { extra: { person: { look: 1, minS: 5, maxS: 5, avgS: 5 } } } }, watchfulness: { enabled: false } });
     const w = h.ctx.world;
-    addPerson(w, 0, 0, { subject: true });
-    addPerson(w, 20, 0, { vx: 3 }); // walks out of the 25 m range after about 1.7 s
+    const s = addPerson(w, 0, 0, { subject: true });
+    const p = addPerson(w, 20, 0, { vx: 3 }); // walks out of the 25 m range after about 1.7 s
+    h.run(3);
+    expect(w.gazeTarget[s]).toBe(p);
+    expect(w.gazePointX[s]).toBeCloseTo(w.posX[p]!, 9);
+    expect(w.posX[p]!).toBeGreaterThan(25);
     h.run(4);
     const e = ends(h.events);
-    expect(e[0]!.endCause).toBe('lost');
-    expect(e[0]!.end).toBeGreaterThan(1.5);
-    expect(e[0]!.end).toBeLessThan(2.1);
+    expect(e[0]!.endCause).toBe('elapsed');
+    expect(e[0]!.end - e[0]!.start).toBeCloseTo(5, 9);
   });
 
   it('a subject that despawns ends its gaze (subject-left) and reports its exposure', () => {
@@ -158,25 +172,41 @@ describe('IdleGazeSystem: the paper\'s idle-gaze behaviour for every subject', (
     expect(h.events.filter((x) => x.type === 'exposure')).toHaveLength(1);
   });
 
-  it('exposure: seconds per decision-table type of every perceived entity, summed over ticks', () => {
-    const h = harness('waiting', { seed: 6 });
+  it('exposure: per decision-table type, the seconds of the gazes that followed picking a target of that type (looked or declined)', () => {
+    // One lamp (social.object) looked at for exactly 2 s; remembered for 10 s afterwards, so the
+    // next decisions find no target and fall back (no exposure). A person behind in the blind cone is never picked.
+    const h = harness('waiting', { seed: 6, waiting: { table: { social: { object: { look: 1, minS: 2, maxS: 2, avgS: 2 } } } }, watchfulness: { enabled: false } });
     const w = h.ctx.world;
     addPerson(w, 0, 0, { subject: true });
-    addObject(w, 'lamp', 2, 0); // social.object
-    addObject(w, 'bin', 0, 2); // social.object (peripheral)
-    addPerson(w, 5, 0); // public.person
-    addPerson(w, -3, 0); // behind in the blind cone, not seen: never counted
+    addObject(w, 'lamp', 2, 0);
+    addPerson(w, -3, 0);
     h.run(10);
     h.finish();
     const e = h.events.find((x) => x.type === 'exposure');
     if (e?.type !== 'exposure') throw new Error('no exposure event');
-    // 1 Hz ticks: 10 s give 10 ticks (the first at the agent's phase), each adding 1 s per entity.
-    expect(e.exposureS['social.object']).toBe(20);
-    expect(e.exposureS['public.person']).toBe(10);
+    const lampGazes = ends(h.events).filter((g) => g.direction === 'entity');
+    expect(lampGazes).toHaveLength(1);
+    expect(e.exposureS['social.object']).toBeCloseTo(2, 9);
     expect(e.exposureS['social.person']).toBe(0);
     expect(Object.keys(e.exposureS)).toHaveLength(10);
     const run = ends(h.events);
     expect(run[run.length - 1]!.endCause).toBe('run-end');
+  });
+
+  it('exposure of a declined type is the aversion time: look 0 gives exposure = all gaze time, share 0', () => {
+    const h = harness('waiting', { seed: 6, waiting: { table: { social: { object: { look: 0 } } } }, watchfulness: { enabled: false } });
+    const w = h.ctx.world;
+    addPerson(w, 0, 0, { subject: true });
+    addObject(w, 'lamp', 2, 0);
+    h.run(20);
+    h.finish();
+    const e = h.events.find((x) => x.type === 'exposure');
+    if (e?.type !== 'exposure') throw new Error('no exposure event');
+    const gazes = ends(h.events);
+    expect(gazes.every((g) => g.direction !== 'entity')).toBe(true);
+    const total = gazes.reduce((a, g) => a + (g.end - g.start), 0);
+    expect(total).toBeGreaterThan(15);
+    expect(e.exposureS['social.object']).toBeCloseTo(total, 9);
   });
 
   it('the gaze point is refreshed every step: a moving target is tracked at its look height', () => {

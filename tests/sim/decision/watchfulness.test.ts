@@ -62,11 +62,11 @@ describe('watchfulness: a newcomer in a higher-priority area or a closer zone ca
 });
 
 describe('watchfulness in the running behaviour', () => {
-  /** A waiting subject gazing at a far lamp for 20 s; a person steps in 2 m ahead at t = 3 s. */
+  /** A waiting subject gazing at a far lamp (uniform 2-20 s unless patched); a person steps in 2 m ahead at t = 3 s. */
   function scenario(patch: unknown) {
     const h = harness('waiting', {
       seed: 2,
-      waiting: { table: { extra: { object: { look: 1, minS: 20, maxS: 20, avgS: 20 } }, social: { person: { look: 1 } } } },
+      waiting: { table: { extra: { object: { look: 1, minS: 2, maxS: 20, avgS: 11 } }, social: { person: { look: 1 } } } },
       watchfulness: { interruptProbability: 1, minGazeS: 0.2 },
       ...(patch as object),
     });
@@ -98,7 +98,7 @@ describe('watchfulness in the running behaviour', () => {
   });
 
   it('the newcomer\'s look probability still applies: an avoided type (look 0) makes the subject avert instead', () => {
-    const { g } = scenario({ waiting: { table: { extra: { object: { look: 1, minS: 20, maxS: 20, avgS: 20 } }, social: { person: { look: 0 } } } } });
+    const { g } = scenario({ waiting: { table: { extra: { object: { look: 1, minS: 2, maxS: 20, avgS: 11 } }, social: { person: { look: 0 } } } } });
     const end = g.find((e) => e.type === 'gaze-end')!;
     expect(end.gaze.endCause).toBe('interrupted');
     const next = g[g.indexOf(end) + 1]!;
@@ -106,8 +106,13 @@ describe('watchfulness in the running behaviour', () => {
     expect(next.gaze.reason).toBe('fallback');
   });
 
+  it('never before the type\'s minimum duration: a lamp gaze of min 20 s is not cut at 3 s', () => {
+    const { g } = scenario({ waiting: { table: { extra: { object: { look: 1, minS: 20, maxS: 20, avgS: 20 } }, social: { person: { look: 1 } } } } });
+    expect(g.filter((e) => e.type === 'gaze-end')).toEqual([]);
+  });
+
   it('with watchfulness disabled the gaze runs its full 20 s', () => {
-    const { g } = scenario({ watchfulness: { enabled: false } });
+    const { g } = scenario({ watchfulness: { enabled: false }, waiting: { table: { extra: { object: { look: 1, minS: 20, maxS: 20, avgS: 20 } }, social: { person: { look: 1 } } } } });
     expect(g.filter((e) => e.type === 'gaze-end')).toEqual([]);
   });
 });

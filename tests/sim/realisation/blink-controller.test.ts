@@ -19,7 +19,7 @@ function lids(patch: object = { spontaneousPerMin: 0 }) {
   st.blinkRng[slot] = new RngStreams(1).stream('blinks');
   st.blinkStart[slot] = -Infinity;
   st.blinkEnd[slot] = -Infinity;
-  st.pendingBlinkAt[slot] = NaN;
+  st.pendingBlinkAt[slot] = -1;
   const events = new EventBus();
   const seen: BlinkEvent[] = [];
   events.on((e) => { if (e.type === 'blink') seen.push(e.blink); });
@@ -32,7 +32,7 @@ describe('BlinkController', () => {
   it('schedules a gaze-evoked blink leadS before the head starts, only for head movements over the threshold', () => {
     const { p, world, slot, st, events, seen, bc } = lids({ spontaneousPerMin: 0, gazeShiftProbability: 1 });
     bc.onGazeShift(st, slot, 1, 1.05, 30 * DEG, p);
-    expect(st.pendingBlinkAt[slot]).toBeNaN();
+    expect(st.pendingBlinkAt[slot]).toBe(-1); // none pending
     bc.onGazeShift(st, slot, 1, 1.05, 40 * DEG, p);
     expect(st.pendingBlinkAt[slot]).toBeCloseTo(1.01, 12);
     // Nothing before its time; then it starts exactly at the scheduled time.
@@ -50,7 +50,7 @@ describe('BlinkController', () => {
     const { p, slot, st, bc } = lids({ spontaneousPerMin: 0, gazeShiftProbability: 1 });
     bc.onGazeShift(st, slot, 1, 1.05, 40 * DEG, p);
     bc.onGazeShift(st, slot, 1.02, 1.07, 10 * DEG, p);
-    expect(st.pendingBlinkAt[slot]).toBeNaN();
+    expect(st.pendingBlinkAt[slot]).toBe(-1); // none pending
   });
 
   it('blinks with gazeShiftProbability (binomial, 4 standard deviations)', () => {
@@ -59,7 +59,7 @@ describe('BlinkController', () => {
     let yes = 0;
     for (let i = 0; i < n; i++) {
       bc.onGazeShift(st, slot, i, i + 0.05, 50 * DEG, p);
-      if (!Number.isNaN(st.pendingBlinkAt[slot]!)) yes++;
+      if (st.pendingBlinkAt[slot]! >= 0) yes++;
     }
     const q = p.blinkShiftProbability;
     expect(Math.abs(yes / n - q)).toBeLessThan(4 * Math.sqrt((q * (1 - q)) / n));

@@ -1,3 +1,4 @@
+import { NEVER_S } from '../../../src/sim/realisation/realisation-state';
 import { describe, expect, it } from 'vitest';
 import { RngStreams } from '../../../src/sim/random/rng-streams';
 import { dlog, drawInterBlinkInterval } from '../../../src/sim/realisation/inter-blink-interval';
@@ -34,6 +35,6 @@ describe('drawInterBlinkInterval', () => {
   it('is regular when the mean is not above the refractory period, and never for rate 0', () => {
     const rng = new RngStreams(3).stream('ibi');
     expect(drawInterBlinkInterval(rng, 0.4, 0.5)).toBe(0.4);
-    expect(drawInterBlinkInterval(rng, Infinity, 0.5)).toBe(Infinity);
+    expect(drawInterBlinkInterval(rng, NEVER_S, 0.5)).toBe(NEVER_S);
   });
 });

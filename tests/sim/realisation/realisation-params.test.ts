@@ -1,3 +1,4 @@
+import { NEVER_S } from '../../../src/sim/realisation/realisation-state';
 import { describe, expect, it } from 'vitest';
 import { configWith, defaultConfig } from '../../../src/sim/config/defaults';
 import { ConfigError } from '../../../src/sim/config/validate-config';
@@ -13,7 +14,7 @@ describe('realisationParams and the realisation config section', () => {
     expect(p.blinkShiftThreshold).toBeCloseTo(33 * DEG, 15);
     expect(p.spontaneousMeanS).toBeCloseTo(60 / 16, 15);
     expect(Array.from(p.speedScale)).toEqual([0.5, 0.8, 1]);
-    expect(realisationParams(configWith({ realisation: { blinks: { spontaneousPerMin: 0 } } })).spontaneousMeanS).toBe(Infinity);
+    expect(realisationParams(configWith({ realisation: { blinks: { spontaneousPerMin: 0 } } })).spontaneousMeanS).toBe(NEVER_S);
   });
 
   it('rejects a speed-class mix of all zeros and a closeFraction of 1, naming the field', () => {

@@ -32,7 +32,12 @@ describe('the simulation does not depend on the neighbour index', () => {
         // Compared every half second (and the events of that half second).
         const sa = snapshot(a, ea);
         const sb = snapshot(b, eb);
-        if (sa !== sb) expect({ step, grid: sb.slice(0, 200) }).toEqual({ step, grid: sa.slice(0, 200) });
+        if (sa !== sb) {
+          let at = 0;
+          while (at < sa.length && sa[at] === sb[at]) at++;
+          const from = Math.max(0, at - 60);
+          expect({ step, at, grid: sb.slice(from, at + 140) }).toEqual({ step, at, grid: sa.slice(from, at + 140) });
+        }
         events += ea.length;
         ea.length = 0;
         eb.length = 0;

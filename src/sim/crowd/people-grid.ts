@@ -131,13 +131,16 @@ export class PeopleGrid {
       const reach = Math.abs(radiusM) + pad, inv = this.inv, cols = this.cols;
       let c0 = Math.floor((x - reach - this.minX) * inv), c1 = Math.floor((x + reach - this.minX) * inv);
       let r0 = Math.floor((y - reach - this.minY) * inv), r1 = Math.floor((y + reach - this.minY) * inv);
-      if (!(c0 >= 0)) c0 = 0;
-      if (!(r0 >= 0)) r0 = 0;
-      if (!(c1 <= cols - 1)) c1 = cols - 1;
-      if (!(r1 <= this.rows - 1)) r1 = this.rows - 1;
-      if (x - x !== 0 || y - y !== 0) { c0 = 0; c1 = cols - 1; r0 = 0; r1 = this.rows - 1; }
+      // Both ends clamped into the grid: people outside the bounds sit in the border cells, so a
+      // query box beyond the border must still scan them (clamping is monotonic: nobody is missed).
+      const lastCol = cols - 1, lastRow = this.rows - 1;
+      c0 = c0 >= 0 ? (c0 <= lastCol ? c0 : lastCol) : 0;
+      c1 = c1 >= 0 ? (c1 <= lastCol ? c1 : lastCol) : 0;
+      r0 = r0 >= 0 ? (r0 <= lastRow ? r0 : lastRow) : 0;
+      r1 = r1 >= 0 ? (r1 <= lastRow ? r1 : lastRow) : 0;
+      if (x - x !== 0 || y - y !== 0 || reach - reach !== 0) { c0 = 0; c1 = lastCol; r0 = 0; r1 = lastRow; }
       const start = this.cellStart, items = this.items, ix = this.itemX, iy = this.itemY;
-      for (let row = r0; row <= r1 && c0 <= c1; row++) {
+      for (let row = r0; row <= r1; row++) {
         // A row of neighbouring cells is one contiguous run of items.
         const base = row * cols, end = start[base + c1 + 1]!;
         for (let k = start[base + c0]!; k < end; k++) {

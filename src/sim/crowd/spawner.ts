@@ -44,6 +44,9 @@ export class CrowdSpawner {
    */
   private readonly freshHead: Int32Array;
   private freshNext = new Int32Array(0);
+  /** Step stamp at which a slot joined a fresh list (a slot joins at most one list per step). */
+  private freshMark = new Int32Array(0);
+  private freshStamp = 1;
   /** Tiles whose fresh list is not empty (to clear them at the next step). */
   private readonly freshTiles: Int32Array;
   private freshTileCount = 0;
@@ -74,6 +77,7 @@ export class CrowdSpawner {
   beginStep(): void {
     for (let k = 0; k < this.freshTileCount; k++) this.freshHead[this.freshTiles[k]!] = -1;
     this.freshTileCount = 0;
+    this.freshStamp++;
   }
 
   /** True if no person stands within CLEAR_M of world point (x, y), which lies on tile t. */
@@ -104,7 +108,13 @@ export class CrowdSpawner {
 
   /** Adds `slot` to the fresh list of tile t. */
   private markFresh(t: number, slot: number, capacity: number): void {
-    if (this.freshNext.length < capacity) { const b = new Int32Array(capacity); b.set(this.freshNext); this.freshNext = b; }
+    if (this.freshNext.length < capacity) {
+      const b = new Int32Array(capacity); b.set(this.freshNext); this.freshNext = b;
+      const m = new Int32Array(capacity); m.set(this.freshMark); this.freshMark = m;
+    }
+    // Already listed this step (its slot was freed and reused): listing it twice would loop.
+    if (this.freshMark[slot] === this.freshStamp) return;
+    this.freshMark[slot] = this.freshStamp;
     if (this.freshHead[t] === -1) this.freshTiles[this.freshTileCount++] = t;
     this.freshNext[slot] = this.freshHead[t]!;
     this.freshHead[t] = slot;

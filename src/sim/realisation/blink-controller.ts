@@ -6,11 +6,6 @@ import { drawInterBlinkInterval } from './inter-blink-interval';
 import type { RealisationParams } from './realisation-params';
 import { NEVER_S, NO_PENDING_S, type RealisationState } from './realisation-state';
 
-/** Smoothstep on [0, 1]: 0 -> 1 with zero slope at both ends. */
-function smooth(u: number): number {
-  return u * u * (3 - 2 * u);
-}
-
 /**
  * The eyelids (`World.lid`, 0 open to 1 closed) and their blinks, of two kinds:
  * - gaze-evoked (paper, Study 2: lids close just before the head moves; Evinger et al. 1994:
@@ -27,12 +22,28 @@ function smooth(u: number): number {
  */
 export class BlinkController {
   /**
+   * Doubles exchanged with the hot path without passing them through calls (which would box them):
+   * [0] time of the step (s), read by `updateFromIo`; [1] time in, [2] lid out for `lidFromIo`;
+   * onGazeShiftFromIo in: [3] time, [4] head movement onset (s), [5] planned head movement (rad).
+   */
+  readonly io = new Float64Array(6);
+
+  /**
    * Called on a new gaze shift of `slot` at `time`: schedules (or cancels) its gaze-evoked blink.
    * `headStartAt` is the head's movement onset (s), `headAmplitude` the planned head movement (rad).
    */
   onGazeShift(state: RealisationState, slot: number, time: number, headStartAt: number, headAmplitude: number, p: RealisationParams): void {
-    if (headAmplitude > p.blinkShiftThreshold && state.blinkRng[slot]!.next() < p.blinkShiftProbability) {
-      const at = headStartAt - p.blinkLeadS;
+    const io = this.io;
+    io[3] = time; io[4] = headStartAt; io[5] = headAmplitude;
+    this.onGazeShiftFromIo(state, slot, p);
+  }
+
+  /** `onGazeShift` on `io[3..5]`. */
+  onGazeShiftFromIo(state: RealisationState, slot: number, p: RealisationParams): void {
+    const io = this.io;
+    if (io[5]! > p.blinkShiftThreshold && state.blinkRng[slot]!.next() < p.blinkShiftProbability) {
+      const time = io[3]!;
+      const at = io[4]! - p.blinkLeadS;
       state.pendingBlinkAt[slot] = at > time ? at : time;
     } else {
       state.pendingBlinkAt[slot] = NO_PENDING_S;
@@ -41,16 +52,31 @@ export class BlinkController {
 
   /** Lid closure of `slot` at time `t` according to its current blink (0 outside a blink). */
   lidAt(state: RealisationState, slot: number, t: number, p: RealisationParams): number {
+    this.io[1] = t;
+    this.lidFromIo(state, slot, p);
+    return this.io[2]!;
+  }
+
+  /** `lidAt` for the time in `io[1]`, result in `io[2]`. */
+  lidFromIo(state: RealisationState, slot: number, p: RealisationParams): void {
+    const io = this.io;
+    const t = io[1]!;
     const s = state.blinkStart[slot]!;
     const e = state.blinkEnd[slot]!;
-    if (!(t >= s && t < e)) return 0;
+    if (!(t >= s && t < e)) {
+      io[2] = 0;
+      return;
+    }
     const u = (t - s) / (e - s);
     const cf = p.closeFraction;
     if (u < cf) {
       const from = state.blinkFrom[slot]!;
-      return from + (1 - from) * smooth(u / cf);
+      const v = u / cf;
+      io[2] = from + (1 - from) * (v * v * (3 - 2 * v));
+      return;
     }
-    return 1 - smooth((u - cf) / (1 - cf));
+    const v = (u - cf) / (1 - cf);
+    io[2] = 1 - v * v * (3 - 2 * v);
   }
 
   /**
@@ -58,6 +84,14 @@ export class BlinkController {
    * `blink` event for each blink started when `emit` is true (subjects, or everyone if configured).
    */
   update(world: World, state: RealisationState, slot: number, time: number, p: RealisationParams, emit: boolean, events: EventBus): void {
+    this.io[0] = time;
+    this.updateFromIo(world, state, slot, p, emit, events);
+  }
+
+  /** `update` for the step time in `io[0]` (set once per step by the system). */
+  updateFromIo(world: World, state: RealisationState, slot: number, p: RealisationParams, emit: boolean, events: EventBus): void {
+    const io = this.io;
+    const time = io[0]!;
     const pending = state.pendingBlinkAt[slot]!;
     if (pending >= 0 && time >= pending) {
       state.pendingBlinkAt[slot] = NO_PENDING_S;
@@ -76,7 +110,16 @@ export class BlinkController {
         }
       }
     }
-    world.lid[slot] = this.lidAt(state, slot, time, p);
+    // The lid at `time` (lidFromIo inlined: the common case, no blink, is two comparisons).
+    const s = state.blinkStart[slot]!;
+    const e = state.blinkEnd[slot]!;
+    if (!(time >= s && time < e)) {
+      world.lid[slot] = 0;
+      return;
+    }
+    io[1] = time;
+    this.lidFromIo(state, slot, p);
+    world.lid[slot] = io[2]!;
   }
 
   /** First spontaneous blink of a person first seen at `time`: a random phase of one interval. */
@@ -87,6 +130,7 @@ export class BlinkController {
     state.nextSpontaneousAt[slot] = interval >= NEVER_S ? NEVER_S : time + phase * interval;
   }
 
+  /** Starts a blink at `t0` (rare: a few per person per minute; the event it emits is allocated anyway). */
   private start(world: World, state: RealisationState, slot: number, t0: number, cause: BlinkCause, p: RealisationParams, emit: boolean, events: EventBus): void {
     const rng: Rng = state.blinkRng[slot]!;
     const from = this.lidAt(state, slot, t0, p);

@@ -1,11 +1,10 @@
-import { clamp as clampImported } from '../math/det-math';
 import type { World } from '../world/world';
 import type { AngularProfile } from './angular-profile';
 import type { RealisationParams } from './realisation-params';
 import type { RealisationState } from './realisation-state';
 
-/** Imported binding copied into a local once (it can be an accessor call in the hot loop under tsx). */
-const clamp = clampImported;
+// Layout of EyeController.io.
+const DES_YAW = 0, DES_PITCH = 1, D_TORSO = 2, D_HEAD_YAW = 3, D_HEAD_PITCH = 4, PEAK = 5, ACCEL = 6, DT = 7, CAP = 8;
 
 /**
  * The eyes (yaw and pitch relative to the head, radians). They move first: the line of sight
@@ -18,8 +17,18 @@ const clamp = clampImported;
  * Speed bound: the eyes-in-head speed never exceeds `peak` (scaled by the speed class). The line
  * of sight is given the budget `peak - |head + torso speed this step|`, so that even with the
  * counter-rotation the eyes' own displacement stays within `peak * dt`.
+ *
+ * Hot path: `stepFromIo` takes its doubles from the preallocated `io` array (no boxed numbers per
+ * call); `step` is the same computation with plain arguments.
  */
 export class EyeController {
+  /**
+   * stepFromIo in: [0] desired gaze yaw rel. body, [1] desired pitch (rad), [2] torso and [3, 4]
+   * head (yaw, pitch) displacement this step (rad), [5] peak (rad/s), [6] accel (rad/s^2),
+   * [7] dt (s), [8] highest line-of-sight pitch allowed (rad, may be Infinity).
+   */
+  readonly io = new Float64Array(9);
+
   constructor(private readonly profile: AngularProfile) {}
 
   /**
@@ -33,6 +42,21 @@ export class EyeController {
     dTorso: number, dHeadYaw: number, dHeadPitch: number,
     peak: number, accel: number, dt: number, p: RealisationParams, pitchCap: number,
   ): void {
+    const io = this.io;
+    io[DES_YAW] = desiredYaw; io[DES_PITCH] = desiredPitch;
+    io[D_TORSO] = dTorso; io[D_HEAD_YAW] = dHeadYaw; io[D_HEAD_PITCH] = dHeadPitch;
+    io[PEAK] = peak; io[ACCEL] = accel; io[DT] = dt; io[CAP] = pitchCap;
+    this.stepFromIo(world, state, slot, p);
+  }
+
+  /** `step` on `io[0..8]`. */
+  stepFromIo(world: World, state: RealisationState, slot: number, p: RealisationParams): void {
+    const io = this.io;
+    const dTorso = io[D_TORSO]!;
+    const dHeadYaw = io[D_HEAD_YAW]!;
+    const dHeadPitch = io[D_HEAD_PITCH]!;
+    const peak = io[PEAK]!;
+    const dt = io[DT]!;
     const t1 = world.torsoYaw[slot]!;
     const hy1 = world.headYaw[slot]!;
     const hp1 = world.headPitch[slot]!;
@@ -44,11 +68,20 @@ export class EyeController {
     const cy = dTorso + dHeadYaw;
     const carried = Math.sqrt(cy * cy + dHeadPitch * dHeadPitch) / dt;
     const budget = peak > carried ? peak - carried : 0;
-    const pr = this.profile;
-    pr.step(gy0, gp0, state.gazeVelYaw[slot]!, state.gazeVelPitch[slot]!, desiredYaw, desiredPitch, budget, accel, dt);
-    const gp = pr.y < pitchCap ? pr.y : pitchCap;
-    const ey = clamp(pr.x - t1 - hy1, -p.eyeYawRange, p.eyeYawRange);
-    const ep = clamp(gp - hp1, -p.eyeDown, p.eyeUp);
+    const pio = this.profile.io;
+    pio[0] = gy0; pio[1] = gp0; pio[2] = state.gazeVelYaw[slot]!; pio[3] = state.gazeVelPitch[slot]!;
+    pio[4] = io[DES_YAW]!; pio[5] = io[DES_PITCH]!; pio[6] = budget; pio[7] = io[ACCEL]!; pio[8] = dt;
+    this.profile.run();
+    const pitchCap = io[CAP]!;
+    const py = pio[10]!;
+    const gp = py < pitchCap ? py : pitchCap;
+    const yr = p.eyeYawRange;
+    const vy = pio[9]! - t1 - hy1;
+    const ey = vy < -yr ? -yr : vy > yr ? yr : vy;
+    const down = -p.eyeDown;
+    const up = p.eyeUp;
+    const vp = gp - hp1;
+    const ep = vp < down ? down : vp > up ? up : vp;
     world.eyeYaw[slot] = ey;
     world.eyePitch[slot] = ep;
     // Actual line-of-sight velocity (after the range clamp), so the profile does not wind up.

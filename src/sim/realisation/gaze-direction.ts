@@ -5,6 +5,7 @@ import { GazeMode, type World } from '../world/world';
 const atan2 = datan2;
 const wrap = wrapAngle;
 const MODE_NONE = GazeMode.none;
+const TAU = TWO_PI;
 const MODE_RANDOM = GazeMode.random;
 
 /** Beyond this yaw from the body facing (150 degrees) a target counts as behind. */
@@ -23,20 +24,30 @@ const BEHIND = 150 * DEG;
  *   current realised gaze yaw relative to the body, radians), so that it does not flip between
  *   +180 and -180 degrees from step to step; the yaw may then exceed PI (out of reach anyway).
  *
- * Reused for every person: results in fields, no allocation.
+ * Reused for every person: inputs and results in the preallocated `io` array, no allocation.
  */
 export class GazeDirection {
+  /** In: [0] current gaze yaw rel. body (rad). Out: [1] desired yaw rel. body, [2] desired pitch (rad). */
+  readonly io = new Float64Array(3);
+
   /** Desired gaze yaw relative to the body, radians (may exceed PI after unwrapping). */
-  yaw = 0;
+  get yaw(): number { return this.io[1]!; }
   /** Desired gaze pitch, radians, positive up. */
-  pitch = 0;
+  get pitch(): number { return this.io[2]!; }
 
   /** Computes the desired direction of person `slot`; `nearYaw` is its current gaze yaw relative to the body. */
   compute(world: World, slot: number, nearYaw: number): void {
+    this.io[0] = nearYaw;
+    this.computeFromIo(world, slot);
+  }
+
+  /** `compute` with `nearYaw` in `io[0]`, results in `io[1..2]` (no double passed through the call). */
+  computeFromIo(world: World, slot: number): void {
+    const io = this.io;
     const mode = world.gazeMode[slot]!;
     if (mode === MODE_NONE) {
-      this.yaw = 0;
-      this.pitch = 0;
+      io[1] = 0;
+      io[2] = 0;
       return;
     }
     const dx = world.gazePointX[slot]! - world.posX[slot]!;
@@ -48,7 +59,8 @@ export class GazeDirection {
       yaw = wrap(atan2(dy, dx) - world.bodyYaw[slot]!);
       if (yaw > BEHIND || yaw < -BEHIND) {
         // Nearly behind: keep turning on the side the gaze is on rather than flipping across.
-        const alt = yaw > 0 ? yaw - TWO_PI : yaw + TWO_PI;
+        const nearYaw = io[0]!;
+        const alt = yaw > 0 ? yaw - TAU : yaw + TAU;
         const dAlt = alt - nearYaw;
         const dYaw = yaw - nearYaw;
         if (dAlt * dAlt < dYaw * dYaw) yaw = alt;
@@ -56,7 +68,7 @@ export class GazeDirection {
     }
     let pitch = horiz > 1e-9 || dh !== 0 ? atan2(dh, horiz) : 0;
     if (mode !== MODE_RANDOM && pitch > 0) pitch = 0;
-    this.yaw = yaw;
-    this.pitch = pitch;
+    io[1] = yaw;
+    io[2] = pitch;
   }
 }

@@ -59,10 +59,12 @@ export class RealisationSystem implements SimSystem {
   private paramsFor: SimConfig;
   private readonly ambientSpeedRng: Rng;
   private readonly ambientBlinkRng: Rng;
+  private readonly peaks = new Float64Array(18);
 
   constructor(ctx: SimContext) {
     this.params = realisationParams(ctx.config);
     this.paramsFor = ctx.config;
+    this.setPeaks(this.params);
     this.ambientSpeedRng = ctx.rng.stream('realisation:ambient:speed-class');
     this.ambientBlinkRng = ctx.rng.stream('realisation:ambient:blink');
     this.state.grow(ctx.world.capacity);
@@ -72,6 +74,7 @@ export class RealisationSystem implements SimSystem {
   onConfig(ctx: SimContext): void {
     this.params = realisationParams(ctx.config);
     this.paramsFor = ctx.config;
+    this.setPeaks(this.params);
   }
 
   /** True while the person in `slot` has its lids (partly) closed in a blink. */
@@ -87,13 +90,36 @@ export class RealisationSystem implements SimSystem {
     const p = this.params;
     const time = ctx.time;
     const dt = ctx.dt;
+    const events = ctx.events;
     const flags = world.flags;
+    const ambientEvents = p.ambientEvents;
+    const headLatencyS = p.headLatencyS;
+    const headUp = p.headUp;
+    const headYawRange = p.headYawRange;
+    const peaks = this.peaks;
+    // Doubles reach the controllers through their preallocated io arrays, never as call
+    // arguments or return values (a double crossing a call that is not inlined is boxed on the
+    // heap): the loop allocates nothing. Per-step values are written once here.
+    const dir = this.direction;
+    const dio = dir.io;
+    const torso = this.torso;
+    const tio = torso.io;
+    const head = this.head;
+    const hio = head.io;
+    const eyes = this.eyes;
+    const eio = eyes.io;
+    const blinks = this.blinks;
+    const bio = blinks.io;
+    bio[0] = time;
+    tio[7] = dt;
+    hio[8] = dt;
+    eio[7] = dt;
     for (let slot = 0; slot < world.count; slot++) {
       const f = flags[slot]!;
       if ((f & PERSON_MASK) !== PERSON_MASK) continue;
       if (st.uid[slot] !== world.uid[slot]) this.initPerson(ctx, slot);
       const mode = world.gazeMode[slot]!;
-      const emit = (f & SUBJECT) !== 0 || p.ambientEvents;
+      const emit = (f & SUBJECT) !== 0 || ambientEvents;
 
       const gazeStart = world.gazeStart[slot]!;
       const shift = gazeStart !== st.lastGazeStart[slot] || mode !== st.lastGazeMode[slot] || world.gazeTarget[slot] !== st.lastGazeTarget[slot];
@@ -113,7 +139,7 @@ export class RealisationSystem implements SimSystem {
         Math.abs(relX - st.lastRelX[slot]!) <= REL_EPS_M && Math.abs(relY - st.lastRelY[slot]!) <= REL_EPS_M &&
         Math.abs(relH - st.lastRelH[slot]!) <= REL_EPS_M && Math.abs(bodyYaw - st.lastBodyYaw[slot]!) <= YAW_EPS
       ) {
-        this.blinks.update(world, st, slot, time, p, emit, ctx.events);
+        blinks.updateFromIo(world, st, slot, p, emit, events);
         continue;
       }
       st.lastRelX[slot] = relX;
@@ -124,57 +150,92 @@ export class RealisationSystem implements SimSystem {
       const t0 = world.torsoYaw[slot]!;
       const hy0 = world.headYaw[slot]!;
       const hp0 = world.headPitch[slot]!;
-      const dir = this.direction;
-      dir.compute(world, slot, t0 + hy0 + world.eyeYaw[slot]!);
+      dio[0] = t0 + hy0 + world.eyeYaw[slot]!;
+      dir.computeFromIo(world, slot);
+      const dirYaw = dio[1]!;
+      const dirPitch = dio[2]!;
+      const plannedS = world.gazeEnd[slot]! - gazeStart;
 
       // A new gaze shift: a new gaze started, or the mode or the target changed.
       if (shift) {
         st.lastGazeStart[slot] = gazeStart;
         st.lastGazeMode[slot] = mode;
         st.lastGazeTarget[slot] = world.gazeTarget[slot]!;
-        const startAt = time + p.headLatencyS;
+        const startAt = time + headLatencyS;
         st.headStartAt[slot] = startAt;
         following = false;
         // Planned head movement as seen from the body: the head's final orientation with the torso
         // at its goal for this gaze, against where the head is now.
-        const tg = this.torso.goal(dir.yaw, world.gazeEnd[slot]! - gazeStart, t0, p);
-        this.head.goal(dir.yaw - tg, dir.pitch, p);
-        const ay = tg + this.head.goalYaw - (t0 + hy0);
-        const ap = this.head.goalPitch - hp0;
-        this.blinks.onGazeShift(st, slot, time, startAt, Math.sqrt(ay * ay + ap * ap), p);
+        tio[0] = dirYaw; tio[1] = plannedS; tio[2] = t0;
+        torso.goalFromIo(p);
+        const tg = tio[3]!;
+        hio[0] = dirYaw - tg; hio[1] = dirPitch;
+        head.goalFromIo(p);
+        const ay = tg + hio[2]! - (t0 + hy0);
+        const ap = hio[3]! - hp0;
+        bio[3] = time; bio[4] = startAt; bio[5] = Math.sqrt(ay * ay + ap * ap);
+        blinks.onGazeShiftFromIo(st, slot, p);
       }
 
+      // Peak speeds and accelerations of this person's speed class (see setPeaks).
       const k = world.speedClass[slot]!;
-      const scale = p.speedScale[k < 3 ? k : 1]!;
+      const row = (k < 3 ? k : 1) * 6;
       const idle = mode !== MODE_RANDOM;
 
       // Torso: toward its goal for this gaze once the head latency has passed (held before).
-      if (following) st.torsoGoal[slot] = this.torso.goal(dir.yaw, world.gazeEnd[slot]! - gazeStart, t0, p);
-      this.torso.step(world, st, slot, st.torsoGoal[slot]!, p.torsoPeak * scale, p.torsoAccel * scale, dt, p);
-      const dT = this.torso.delta;
+      if (following) {
+        tio[0] = dirYaw; tio[1] = plannedS; tio[2] = t0;
+        torso.goalFromIo(p);
+        st.torsoGoal[slot] = tio[3]!;
+      }
+      tio[4] = st.torsoGoal[slot]!; tio[5] = peaks[row]!; tio[6] = peaks[row + 1]!;
+      torso.stepFromIo(world, st, slot, p);
+      const dT = tio[8]!;
 
       // Head: after the latency it tracks the gaze (relative to the turned torso); before, it holds its goal.
       // The held goal is kept relative to the body, so a torso still turning does not carry the head along.
       const t1 = world.torsoYaw[slot]!;
       if (following) {
-        this.head.goal(dir.yaw - t1, dir.pitch, p);
-        st.headGoalYaw[slot] = this.head.goalYaw + t1;
-        st.headGoalPitch[slot] = this.head.goalPitch;
+        hio[0] = dirYaw - t1; hio[1] = dirPitch;
+        head.goalFromIo(p);
+        st.headGoalYaw[slot] = hio[2]! + t1;
+        st.headGoalPitch[slot] = hio[3]!;
       }
-      const headCap = idle ? (hp0 > 0 ? hp0 : 0) : p.headUp;
+      const headCap = idle ? (hp0 > 0 ? hp0 : 0) : headUp;
       let hgp = st.headGoalPitch[slot]!;
       if (hgp > headCap) hgp = headCap;
       let hgy = st.headGoalYaw[slot]! - t1;
-      if (hgy > p.headYawRange) hgy = p.headYawRange;
-      else if (hgy < -p.headYawRange) hgy = -p.headYawRange;
-      this.head.step(world, st, slot, hgy, hgp, p.headPeak * scale, p.headAccel * scale, dt, p, headCap);
+      if (hgy > headYawRange) hgy = headYawRange;
+      else if (hgy < -headYawRange) hgy = -headYawRange;
+      hio[4] = hgy; hio[5] = hgp; hio[6] = peaks[row + 2]!; hio[7] = peaks[row + 3]!; hio[9] = headCap;
+      head.stepFromIo(world, st, slot, p);
 
       // Eyes: straight to the target now, counter-rotating against this step's head and torso motion.
       const gp0 = hp0 + world.eyePitch[slot]!;
-      const gazeCap = idle ? (gp0 > 0 ? gp0 : 0) : Infinity;
-      this.eyes.step(world, st, slot, dir.yaw, dir.pitch, dT, this.head.deltaYaw, this.head.deltaPitch, p.eyePeak * scale, p.eyeAccel * scale, dt, p, gazeCap);
+      eio[0] = dirYaw; eio[1] = dirPitch; eio[2] = dT; eio[3] = hio[10]!; eio[4] = hio[11]!;
+      eio[5] = peaks[row + 4]!; eio[6] = peaks[row + 5]!;
+      eio[8] = idle ? (gp0 > 0 ? gp0 : 0) : Infinity;
+      eyes.stepFromIo(world, st, slot, p);
 
-      this.blinks.update(world, st, slot, time, p, emit, ctx.events);
+      blinks.updateFromIo(world, st, slot, p, emit, events);
+    }
+  }
+
+  /**
+   * Per speed class k (0 slow, 1 neutral, 2 fast), at 6k..6k+5: torso peak and accel, head peak
+   * and accel, eye peak and accel (rad/s, rad/s^2), each the configured value times the class's
+   * scale; computed once per configuration instead of per person and step.
+   */
+  private setPeaks(p: RealisationParams): void {
+    const t = this.peaks;
+    for (let k = 0; k < 3; k++) {
+      const scale = p.speedScale[k]!;
+      t[k * 6] = p.torsoPeak * scale;
+      t[k * 6 + 1] = p.torsoAccel * scale;
+      t[k * 6 + 2] = p.headPeak * scale;
+      t[k * 6 + 3] = p.headAccel * scale;
+      t[k * 6 + 4] = p.eyePeak * scale;
+      t[k * 6 + 5] = p.eyeAccel * scale;
     }
   }
 

@@ -3,6 +3,10 @@ import type { AngularProfile } from './angular-profile';
 import type { RealisationParams } from './realisation-params';
 import type { RealisationState } from './realisation-state';
 
+// Layout of TorsoController.io.
+const DESIRED = 0, PLANNED = 1, CURRENT = 2, GOAL_OUT = 3;
+const GOAL = 4, PEAK = 5, ACCEL = 6, DT = 7, DELTA = 8;
+
 /**
  * The torso (yaw relative to the body, radians): it turns only for large, lasting gaze shifts,
  * slowly (peak about 12 degrees/s). When the desired gaze yaw is beyond `thresholdDeg` and the
@@ -12,22 +16,42 @@ import type { RealisationState } from './realisation-state';
  * Either way the torso turns at least as far as needed to bring the target within reach of head
  * and eyes (range permitting).
  * Rotation about the vertical only.
+ *
+ * Hot path: `goalFromIo` and `stepFromIo` exchange doubles through the preallocated `io` array
+ * (no boxed numbers per call); `goal` and `step` are the same computations with plain arguments.
  */
 export class TorsoController {
-  /** Signed yaw change of the last `step`, radians. */
-  delta = 0;
+  /**
+   * goalFromIo in: [0] desired gaze yaw rel. body (rad), [1] planned gaze duration (s), [2] current
+   * torso yaw (rad); out: [3] goal (rad). stepFromIo in: [4] goal (rad), [5] peak (rad/s),
+   * [6] accel (rad/s^2), [7] dt (s); out: [8] signed yaw change (rad).
+   */
+  readonly io = new Float64Array(9);
 
   constructor(private readonly profile: AngularProfile) {}
+
+  /** Signed yaw change of the last step, radians. */
+  get delta(): number { return this.io[DELTA]!; }
 
   /**
    * Torso goal relative to the body for a desired gaze yaw (rel. body, radians), the gaze's planned
    * duration (s) and the torso's current yaw (radians).
    */
   goal(desiredYaw: number, plannedS: number, current: number, p: RealisationParams): number {
+    const io = this.io;
+    io[DESIRED] = desiredYaw; io[PLANNED] = plannedS; io[CURRENT] = current;
+    this.goalFromIo(p);
+    return io[GOAL_OUT]!;
+  }
+
+  /** `goal` on `io[0..2]`, result in `io[3]`. */
+  goalFromIo(p: RealisationParams): void {
+    const io = this.io;
+    const desiredYaw = io[DESIRED]!;
     const a = desiredYaw < 0 ? -desiredYaw : desiredYaw;
     let g: number;
     if (a <= p.torsoThreshold) g = 0;
-    else if (plannedS < p.torsoMinGazeS) g = current;
+    else if (io[PLANNED]! < p.torsoMinGazeS) g = io[CURRENT]!;
     else {
       const t = a - p.torsoThreshold;
       g = desiredYaw < 0 ? -t : t;
@@ -38,19 +62,29 @@ export class TorsoController {
     else if (g > desiredYaw + reach) g = desiredYaw + reach;
     if (g > p.torsoYawRange) g = p.torsoYawRange;
     else if (g < -p.torsoYawRange) g = -p.torsoYawRange;
-    return g;
+    io[GOAL_OUT] = g;
   }
 
   /** Moves the torso of `slot` one step toward `goal` at up to `peak` rad/s (speed class applied by the caller). */
   step(world: World, state: RealisationState, slot: number, goal: number, peak: number, accel: number, dt: number, p: RealisationParams): void {
+    const io = this.io;
+    io[GOAL] = goal; io[PEAK] = peak; io[ACCEL] = accel; io[DT] = dt;
+    this.stepFromIo(world, state, slot, p);
+  }
+
+  /** `step` on `io[4..7]`, signed yaw change in `io[8]`. */
+  stepFromIo(world: World, state: RealisationState, slot: number, p: RealisationParams): void {
+    const io = this.io;
     const x0 = world.torsoYaw[slot]!;
-    const pr = this.profile;
-    pr.step(x0, 0, state.torsoVel[slot]!, 0, goal, 0, peak, accel, dt);
-    let x = pr.x;
+    const pio = this.profile.io;
+    pio[0] = x0; pio[1] = 0; pio[2] = state.torsoVel[slot]!; pio[3] = 0;
+    pio[4] = io[GOAL]!; pio[5] = 0; pio[6] = io[PEAK]!; pio[7] = io[ACCEL]!; pio[8] = io[DT]!;
+    this.profile.run();
+    let x = pio[9]!;
     if (x > p.torsoYawRange) x = p.torsoYawRange;
     else if (x < -p.torsoYawRange) x = -p.torsoYawRange;
     world.torsoYaw[slot] = x;
-    state.torsoVel[slot] = pr.vx;
-    this.delta = x - x0;
+    state.torsoVel[slot] = pio[11]!;
+    io[DELTA] = x - x0;
   }
 }

@@ -1,0 +1,99 @@
+/** "Long ago", seconds: finite markers keep the state free of NaN and Infinity (a scanner checks it). */
+export const NEVER_PAST_S = -1e9;
+/** "Never", seconds in the future. */
+export const NEVER_S = 1e15;
+/** No pending gaze-evoked blink (times are >= 0). */
+export const NO_PENDING_S = -1;
+/** An unset relative position/yaw: far from anything real, so the fast path is not taken. */
+export const UNSET_FAR = 1e30;
+
+import type { Rng } from '../../src/sim/random/rng-streams';
+
+/**
+ * Per-person controller state of gaze realisation, one slot per World slot (structure of typed
+ * arrays, grown with the world; nothing is allocated per step). A slot's state belongs to the
+ * entity whose uid is in `uid[slot]`; when the world reuses the slot for a new entity the system
+ * sees a different uid and re-initialises it.
+ */
+export class RealisationState {
+  capacity = 0;
+  /** uid the slot's state belongs to (0: none yet). */
+  uid = new Int32Array(0);
+
+  // Gaze-shift detection: the intention last seen.
+  lastGazeStart = new Float64Array(0);
+  lastGazeMode = new Uint8Array(0);
+  lastGazeTarget = new Int32Array(0);
+
+  /** Simulated time at which the head and torso start moving for the current gaze shift, seconds. */
+  headStartAt = new Float64Array(0);
+  /** Head goal (yaw rel. body, pitch) and torso goal (rel. body) held during the head latency, radians. */
+  headGoalYaw = new Float64Array(0);
+  headGoalPitch = new Float64Array(0);
+  torsoGoal = new Float64Array(0);
+
+  /**
+   * Gaze point relative to the person (metres) and body yaw (radians) at the last full update,
+   * to skip people whose intention and pose are unchanged and at rest (NaN: never).
+   */
+  lastRelX = new Float64Array(0);
+  lastRelY = new Float64Array(0);
+  lastRelH = new Float64Array(0);
+  lastBodyYaw = new Float64Array(0);
+
+  // Velocities of the profiles, radians per second.
+  torsoVel = new Float64Array(0);
+  headVelYaw = new Float64Array(0);
+  headVelPitch = new Float64Array(0);
+  /** Velocity of the eyes' line of sight relative to the body (gaze = torso + head + eyes). */
+  gazeVelYaw = new Float64Array(0);
+  gazeVelPitch = new Float64Array(0);
+
+  // Blinks (times in simulated seconds).
+  blinkStart = new Float64Array(0);
+  /** End of the current blink; a blink is in progress while time < blinkEnd. */
+  blinkEnd = new Float64Array(0);
+  /** Lid closure when the current blink started (a blink that interrupts another starts from there). */
+  blinkFrom = new Float64Array(0);
+  /** Start of a scheduled gaze-evoked blink, NO_PENDING_S (-1) if none. */
+  pendingBlinkAt = new Float64Array(0);
+  /** Scheduled time of the next spontaneous blink (renewal process clock). */
+  nextSpontaneousAt = new Float64Array(0);
+
+  /**
+   * Blink generator of each slot: its own stream `agent:<uid>:blink` for subjects, the shared
+   * ambient stream for everyone else (a stream per passer-by would cost a generator each).
+   */
+  blinkRng: (Rng | null)[] = [];
+
+  /** Makes room for at least `n` slots, keeping contents. */
+  grow(n: number): void {
+    if (n <= this.capacity) return;
+    const cap = Math.max(n, this.capacity * 2, 16);
+    const f64 = (a: Float64Array) => { const b = new Float64Array(cap); b.set(a); return b; };
+    this.uid = (() => { const b = new Int32Array(cap); b.set(this.uid); return b; })();
+    this.lastGazeStart = f64(this.lastGazeStart);
+    this.lastGazeMode = (() => { const b = new Uint8Array(cap); b.set(this.lastGazeMode); return b; })();
+    this.lastGazeTarget = (() => { const b = new Int32Array(cap).fill(-1); b.set(this.lastGazeTarget); return b; })();
+    this.headStartAt = f64(this.headStartAt);
+    this.headGoalYaw = f64(this.headGoalYaw);
+    this.headGoalPitch = f64(this.headGoalPitch);
+    this.torsoGoal = f64(this.torsoGoal);
+    this.lastRelX = f64(this.lastRelX);
+    this.lastRelY = f64(this.lastRelY);
+    this.lastRelH = f64(this.lastRelH);
+    this.lastBodyYaw = f64(this.lastBodyYaw);
+    this.torsoVel = f64(this.torsoVel);
+    this.headVelYaw = f64(this.headVelYaw);
+    this.headVelPitch = f64(this.headVelPitch);
+    this.gazeVelYaw = f64(this.gazeVelYaw);
+    this.gazeVelPitch = f64(this.gazeVelPitch);
+    this.blinkStart = f64(this.blinkStart);
+    this.blinkEnd = f64(this.blinkEnd);
+    this.blinkFrom = f64(this.blinkFrom);
+    this.pendingBlinkAt = (() => { const b = new Float64Array(cap).fill(NO_PENDING_S); b.set(this.pendingBlinkAt); return b; })();
+    this.nextSpontaneousAt = f64(this.nextSpontaneousAt);
+    for (let i = this.blinkRng.length; i < cap; i++) this.blinkRng.push(null);
+    this.capacity = cap;
+  }
+}

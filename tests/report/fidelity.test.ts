@@ -97,10 +97,10 @@ describe('street, calibrated defaults, 16 subjects, 150 s, seed 101', () => {
   });
 });
 
-describe('bus stop, calibrated defaults, 9 subjects, 240 s, seed 5', () => {
+describe('bus stop, calibrated defaults, 9 subjects, 240 s, seed 404 (not a calibration seed)', () => {
   let trace: Trace;
   beforeAll(() => {
-    const cfg = mergeConfig(calibratedConfig('busstop'), { seed: 5, crowd: { subjects: 9 }, trace: { sampleHz: 10, tracks: false } }) as SimConfig;
+    const cfg = mergeConfig(calibratedConfig('busstop'), { seed: 404, crowd: { subjects: 9 }, trace: { sampleHz: 10, tracks: false } }) as SimConfig;
     trace = runAndRecord(new Simulation(cfg, getScene('busstop')), 240);
   });
 
@@ -140,7 +140,7 @@ describe('bus stop, calibrated defaults, 9 subjects, 240 s, seed 5', () => {
   });
 
   it('the baselines are far: random gaze looks at every picked target (share 100%), no gaze has no exposure', () => {
-    const base = mergeConfig(calibratedConfig('busstop'), { seed: 5, crowd: { subjects: 9 }, trace: { sampleHz: 10, tracks: false } }) as SimConfig;
+    const base = mergeConfig(calibratedConfig('busstop'), { seed: 404, crowd: { subjects: 9 }, trace: { sampleHz: 10, tracks: false } }) as SimConfig;
     const rnd = computeTable1(runAndRecord(new Simulation(mergeConfig(base, { behaviour: 'random' }) as SimConfig, getScene('busstop')), 120));
     expect(rnd.weightedShareDiff).toBeGreaterThan(0.2);
     const none = computeTable1(runAndRecord(new Simulation(mergeConfig(base, { behaviour: 'none' }) as SimConfig, getScene('busstop')), 30));

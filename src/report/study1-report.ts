@@ -3,6 +3,8 @@ import { isCensored } from './table2-mapping';
 
 /** Number of equal windows the run is split into to show that glance styles hold "throughout". */
 export const STUDY1_WINDOWS = 4;
+/** Presence in a window (seconds) below which a subject's distinct-target rate in it is not computed. */
+export const MIN_PRESENCE_S = 30;
 
 export interface Study1Subject {
   uid: number;
@@ -12,8 +14,11 @@ export interface Study1Subject {
   meanDurationS: number | null;
   /** Distinct targets (entities) looked at over the run. */
   distinctTargets: number;
-  /** Per window of the run: mean duration and distinct targets in that window. */
-  windows: { meanDurationS: number | null; distinctTargets: number }[];
+  /**
+   * Per window of the run: mean duration and distinct targets in that window, the seconds the
+   * subject was present in it, and distinct targets per minute present (null under MIN_PRESENCE_S).
+   */
+  windows: { meanDurationS: number | null; distinctTargets: number; presenceS: number; distinctPerMin: number | null }[];
 }
 
 export interface Study1Group {
@@ -21,7 +26,7 @@ export interface Study1Group {
   /** Mean over the group's subjects of their mean durations (subjects with gazes). */
   meanDurationS: number | null;
   meanDistinctTargets: number | null;
-  windows: { meanDurationS: number | null; meanDistinctTargets: number | null }[];
+  windows: { meanDurationS: number | null; meanDistinctTargets: number | null; meanDistinctPerMin: number | null }[];
 }
 
 export interface Study1Result {
@@ -29,7 +34,9 @@ export interface Study1Result {
   groups: { short: Study1Group; long: Study1Group };
   /**
    * Study 1's observations (1-4) hold in every window where both groups have gazes: short-glancers'
-   * mean duration below long-glancers', their distinct-target count above. Null when a group is empty.
+   * mean duration below long-glancers', their distinct targets per minute present above (a rate,
+   * because subjects arrive and leave at different times: a subject present for half a window
+   * would otherwise count as picking fewer targets). Null when a group is empty.
    */
   holds: boolean | null;
 }
@@ -75,7 +82,12 @@ export function computeStudy1(trace: Trace): Study1Result {
       gazes: gs.length,
       meanDurationS: mean(durs),
       distinctTargets: all.size,
-      windows: wd.map((d, i) => ({ meanDurationS: mean(d), distinctTargets: wt[i]!.size })),
+      windows: wd.map((d, i) => {
+        const a = (i * span) / W;
+        const b = ((i + 1) * span) / W;
+        const presenceS = Math.max(0, Math.min(b, p.leftS ?? span) - Math.max(a, p.bornS));
+        return { meanDurationS: mean(d), distinctTargets: wt[i]!.size, presenceS, distinctPerMin: presenceS >= MIN_PRESENCE_S ? wt[i]!.size / (presenceS / 60) : null };
+      }),
     });
   }
   const group = (style: 'short' | 'long'): Study1Group => {
@@ -89,6 +101,7 @@ export function computeStudy1(trace: Trace): Study1Result {
         return {
           meanDurationS: mean(act.flatMap((s) => (s.windows[i]!.meanDurationS === null ? [] : [s.windows[i]!.meanDurationS!]))),
           meanDistinctTargets: mean(act.map((s) => s.windows[i]!.distinctTargets)),
+          meanDistinctPerMin: mean(act.flatMap((s) => (s.windows[i]!.distinctPerMin === null ? [] : [s.windows[i]!.distinctPerMin!]))),
         };
       }),
     };
@@ -101,8 +114,8 @@ export function computeStudy1(trace: Trace): Study1Result {
     for (let i = 0; i < W; i++) {
       const a = short.windows[i]!;
       const b = long.windows[i]!;
-      if (a.meanDurationS === null || b.meanDurationS === null || a.meanDistinctTargets === null || b.meanDistinctTargets === null) continue;
-      if (!(a.meanDurationS < b.meanDurationS) || !(a.meanDistinctTargets > b.meanDistinctTargets)) holds = false;
+      if (a.meanDurationS === null || b.meanDurationS === null || a.meanDistinctPerMin === null || b.meanDistinctPerMin === null) continue;
+      if (!(a.meanDurationS < b.meanDurationS) || !(a.meanDistinctPerMin > b.meanDistinctPerMin)) holds = false;
     }
   }
   return { subjects, groups: { short, long }, holds };

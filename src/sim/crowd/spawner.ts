@@ -36,6 +36,8 @@ export class CrowdSpawner {
   readonly spotOwner: Int32Array;
   /** Subjects spawned so far (their genders alternate by the configured female share). */
   subjectSerial = 0;
+  /** Serial of non-subject people, for their stream keys. */
+  private otherSerial = 0;
   private readonly nb = new NeighbourBuffer(32);
   /**
    * People added this step (not yet in the neighbour index), checked for clearance too: a list per
@@ -124,6 +126,9 @@ export class CrowdSpawner {
   private addPerson(ctx: SimContext, agents: CrowdAgents, t: number, x: number, y: number, yaw: number, subject: boolean, group: number, rng: Rng, speed: number, sit: boolean): number {
     const w = ctx.world, P = this.scene.pedestrians;
     let gender: number;
+    // Own random streams are named by the person's place in its flow (World.streamKey), not by
+    // uid: one more subject does not shift the draws of the other people.
+    const streamKey = subject ? `subject#${this.subjectSerial}` : `person#${this.otherSerial++}`;
     if (subject) {
       // Balanced sequence: exactly the configured share of every run of subjects is female.
       const k = this.subjectSerial++;
@@ -138,6 +143,7 @@ export class CrowdSpawner {
     const slot = w.add({
       kind: Kind.person, x: wx, y: wy, yaw, gender, radius: P.body.radiusM, height: h, lookH: h - P.body.eyeBelowTopM,
       prefSpeed: speed, flags: Flag.moving | (subject ? Flag.subject : 0) | (this.layout.inFarSide(x, y) ? Flag.farSide : 0),
+      streamKey,
     }, ctx.time);
     agents.grow(w.capacity);
     agents.reset(slot, w.uid[slot]!, Role.walker, t);

@@ -3,7 +3,7 @@ import { isCensored } from './table2-mapping';
 
 /** Number of equal windows the run is split into to show that glance styles hold "throughout". */
 export const STUDY1_WINDOWS = 4;
-/** Presence in a window (seconds) below which a subject's distinct-target rate in it is not computed. */
+/** Presence in a window (seconds; at most half the window) below which a subject's distinct-target rate in it is not computed. */
 export const MIN_PRESENCE_S = 30;
 
 export interface Study1Subject {
@@ -16,7 +16,7 @@ export interface Study1Subject {
   distinctTargets: number;
   /**
    * Per window of the run: mean duration and distinct targets in that window, the seconds the
-   * subject was present in it, and distinct targets per minute present (null under MIN_PRESENCE_S).
+   * subject was present in it, and distinct targets per minute present (null under MIN_PRESENCE_S or half the window).
    */
   windows: { meanDurationS: number | null; distinctTargets: number; presenceS: number; distinctPerMin: number | null }[];
 }
@@ -86,7 +86,7 @@ export function computeStudy1(trace: Trace): Study1Result {
         const a = (i * span) / W;
         const b = ((i + 1) * span) / W;
         const presenceS = Math.max(0, Math.min(b, p.leftS ?? span) - Math.max(a, p.bornS));
-        return { meanDurationS: mean(d), distinctTargets: wt[i]!.size, presenceS, distinctPerMin: presenceS >= MIN_PRESENCE_S ? wt[i]!.size / (presenceS / 60) : null };
+        return { meanDurationS: mean(d), distinctTargets: wt[i]!.size, presenceS, distinctPerMin: presenceS >= Math.min(MIN_PRESENCE_S, (b - a) / 2) ? wt[i]!.size / (presenceS / 60) : null };
       }),
     });
   }

@@ -100,14 +100,14 @@ export function formatReport(r: TraceReport): string {
   const g = s1.groups;
   out.push(
     textTable(
-      ['group', 'subjects', 'mean dur s', 'distinct', ...Array.from({ length: STUDY1_WINDOWS }, (_, i) => `w${i + 1} dur/distinct`)],
+      ['group', 'subjects', 'mean dur s', 'distinct', ...Array.from({ length: STUDY1_WINDOWS }, (_, i) => `w${i + 1} dur/distinct/per min`)],
       (['short', 'long'] as const).map((k) => [
         `${k}-glancers`, String(g[k].subjects), sec(g[k].meanDurationS), sec(g[k].meanDistinctTargets, 1),
-        ...g[k].windows.map((w) => `${sec(w.meanDurationS)}/${sec(w.meanDistinctTargets, 1)}`),
+        ...g[k].windows.map((w) => `${sec(w.meanDurationS)}/${sec(w.meanDistinctTargets, 1)}/${sec(w.meanDistinctPerMin, 1)}`),
       ]),
     ),
   );
-  out.push(`Short-glancers shorter and with more distinct targets than long-glancers in every window: ${s1.holds === null ? 'n/a (a group is empty)' : s1.holds ? 'yes' : 'NO'}`);
+  out.push(`Short-glancers shorter and with more distinct targets per minute present than long-glancers in every window: ${s1.holds === null ? 'n/a (a group is empty)' : s1.holds ? 'yes' : 'NO'}`);
   return out.join('\n');
 }
 

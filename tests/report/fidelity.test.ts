@@ -5,6 +5,7 @@ import type { SimConfig } from '../../src/sim/config/config-schema';
 import { getScene } from '../../src/sim/scene/scene-registry';
 import { Simulation } from '../../src/sim/simulation';
 import { computeTable1, table1KeyOf } from '../../src/report/table1-report';
+import { computeStudy1 } from '../../src/report/study1-report';
 import { computeTable2 } from '../../src/report/table2-report';
 import { isCensored, table2RowOf } from '../../src/report/table2-mapping';
 import { runAndRecord } from '../../src/trace/run-and-record';
@@ -137,6 +138,19 @@ describe('bus stop, calibrated defaults, 9 subjects, 240 s, seed 404 (not a cali
 
   it('no full gaze lies outside its decision type\'s [min, max] (fallback directions: their ranges)', () => {
     expect(outsideOwnRange(trace, trace.config as SimConfig)).toEqual([]);
+  });
+
+  it('Study 1: short-glancers\' mean glance is shorter and their distinct targets per minute present higher than long-glancers\'', () => {
+    const s1 = computeStudy1(trace);
+    const rate = (style: 'short' | 'long') => {
+      const ss = s1.subjects.filter((x) => x.glanceStyle === style && x.gazes > 0);
+      const present = (x: (typeof ss)[number]) => x.windows.reduce((a, w) => a + w.presenceS, 0);
+      return ss.reduce((a, x) => a + x.distinctTargets / (present(x) / 60), 0) / ss.length;
+    };
+    expect(s1.groups.short.subjects).toBeGreaterThanOrEqual(3);
+    expect(s1.groups.long.subjects).toBeGreaterThanOrEqual(3);
+    expect(s1.groups.short.meanDurationS!).toBeLessThan(s1.groups.long.meanDurationS!);
+    expect(rate('short')).toBeGreaterThan(rate('long'));
   });
 
   it('the baselines are far: random gaze looks at every picked target (share 100%), no gaze has no exposure', () => {

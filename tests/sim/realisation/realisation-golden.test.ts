@@ -128,8 +128,13 @@ describe('RealisationSystem: bit-identical results (golden digests)', () => {
   });
 
   it('street Simulation, seed 99, 20 s', () => {
+    // This digest also depends on the crowd and the behaviour (they set the gaze points). It was
+    // first recorded from the original realisation code (commit 6e02043 and before) and matched
+    // the rewrite bit for bit; it was re-recorded once, with realisation unchanged, after the
+    // behaviour kept gazes to their planned end and people got per-flow stream keys. Re-record it
+    // only for such upstream changes, never for a change in src/sim/realisation.
     const r = streetDigest();
     expect(r.blinks).toBeGreaterThan(10);
-    expect(r).toEqual({ hex: 'f12e34e2ffe672a9', blinks: 183, words: 531485 });
+    expect(r).toEqual({ hex: 'a80ba0330052935f', blinks: 178, words: 531455 });
   });
 });

@@ -46,7 +46,15 @@ async function advancePaused(page: Page, s: number): Promise<void> {
   }, s);
 }
 
-const shotCanvas = (page: Page) => page.locator('#viewport-canvas').screenshot();
+/**
+ * The canvas as shown, with the HTML laid over it (the counter's live fps text, toolbar, inspector,
+ * notices) masked by a solid box, so that two shots of a paused scene compare equal.
+ */
+const shotCanvas = (page: Page) =>
+  page.locator('#viewport-canvas').screenshot({
+    mask: ['#counter', '#toolbar', '#inspector', '#notices', '#help'].map((sel) => page.locator(sel)),
+    maskColor: '#000000',
+  });
 
 describe('the sandbox in the browser', () => {
   const VIEW = { width: 1024, height: 640 };

@@ -1,27 +1,9 @@
-import { formatPath, type ConfigIssue, type ValidationResult } from '../sim/config/validate-config';
+import { formatPath, showValue as show, valueAt, type ConfigIssue, type ValidationResult } from '../sim/config/validate-config';
 import { traceSchema, type Trace } from './trace-format';
 
 /** One problem in a trace: path (for example `gazes[3].end`), the value found, and what was expected. */
 export type TraceIssue = ConfigIssue;
 
-function valueAt(root: unknown, path: readonly PropertyKey[]): unknown {
-  let v: unknown = root;
-  for (const p of path) {
-    if (v === null || typeof v !== 'object') return undefined;
-    v = (v as Record<PropertyKey, unknown>)[p];
-  }
-  return v;
-}
-
-function show(v: unknown): string {
-  if (v === undefined) return 'missing';
-  try {
-    const s = JSON.stringify(v);
-    return s.length > 60 ? `${s.slice(0, 57)}...` : s;
-  } catch {
-    return String(v);
-  }
-}
 
 /** At most this many issues are reported (a broken large trace could otherwise give millions). */
 const MAX_ISSUES = 50;

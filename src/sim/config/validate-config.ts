@@ -19,7 +19,8 @@ export function formatPath(path: readonly PropertyKey[]): string {
   return s === '' ? '(root)' : s;
 }
 
-function valueAt(root: unknown, path: readonly PropertyKey[]): unknown {
+/** The value at `path` inside `root`, or undefined (for issue messages). */
+export function valueAt(root: unknown, path: readonly PropertyKey[]): unknown {
   let v: unknown = root;
   for (const p of path) {
     if (v === null || typeof v !== 'object') return undefined;
@@ -28,7 +29,8 @@ function valueAt(root: unknown, path: readonly PropertyKey[]): unknown {
   return v;
 }
 
-function show(v: unknown): string {
+/** A short JSON rendering of a value for an issue message (`missing` for undefined). */
+export function showValue(v: unknown): string {
   if (v === undefined) return 'missing';
   try {
     const s = JSON.stringify(v);
@@ -47,7 +49,7 @@ export function validateConfig(input: unknown): ValidationResult<SimConfig> {
   if (r.success) return { ok: true, value: r.data };
   const issues = r.error.issues.map((iss) => {
     const value = valueAt(input, iss.path);
-    return { path: formatPath(iss.path), value, message: `${formatPath(iss.path)}: got ${show(value)}; ${iss.message}` };
+    return { path: formatPath(iss.path), value, message: `${formatPath(iss.path)}: got ${showValue(value)}; ${iss.message}` };
   });
   return { ok: false, issues };
 }

@@ -1,4 +1,4 @@
-import { formatPath } from '../config/validate-config';
+import { formatPath, showValue as show, valueAt } from '../config/validate-config';
 import { sceneSchema, type SceneDefinition } from './scene-schema';
 
 /** One problem found in a scene file: where (a JSON path such as `layout.objects[3].lengthM`), the value, and what was expected. */
@@ -16,24 +16,6 @@ export class SceneError extends Error {
   }
 }
 
-function valueAt(root: unknown, path: readonly PropertyKey[]): unknown {
-  let v: unknown = root;
-  for (const p of path) {
-    if (v === null || typeof v !== 'object') return undefined;
-    v = (v as Record<PropertyKey, unknown>)[p];
-  }
-  return v;
-}
-
-function show(v: unknown): string {
-  if (v === undefined) return 'missing';
-  try {
-    const s = JSON.stringify(v);
-    return s.length > 60 ? `${s.slice(0, 57)}...` : s;
-  } catch {
-    return String(v);
-  }
-}
 
 /**
  * Validates parsed JSON as a scene. Never throws; on failure every issue names the field path,

@@ -108,6 +108,8 @@ export function formatReport(r: TraceReport): string {
     ),
   );
   out.push(`Short-glancers shorter and with more distinct targets per minute present than long-glancers in every window: ${s1.holds === null ? 'n/a (a group is empty)' : s1.holds ? 'yes' : 'NO'}`);
+  // Study 1 observed waiting subjects; on a walking trace the figures are shown for reference only.
+  if (r.situation === 'walking') out.push('(Study 1 observed waiting subjects at the bus stop: on a walking trace these figures are for reference, not a check.)');
   return out.join('\n');
 }
 

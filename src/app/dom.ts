@@ -5,7 +5,7 @@
 export function el<K extends keyof HTMLElementTagNameMap>(
   tag: K,
   props: { id?: string; className?: string; text?: string; title?: string; attrs?: Record<string, string> } = {},
-  children: (Node | string | null)[] = [],
+  children: (Node | string | null | undefined)[] = [],
 ): HTMLElementTagNameMap[K] {
   const e = document.createElement(tag);
   if (props.id) e.id = props.id;
@@ -14,7 +14,7 @@ export function el<K extends keyof HTMLElementTagNameMap>(
   if (props.title) e.title = props.title;
   if (props.attrs) for (const [k, v] of Object.entries(props.attrs)) e.setAttribute(k, v);
   for (const c of children) {
-    if (c === null) continue;
+    if (c === null || c === undefined) continue;
     e.appendChild(typeof c === 'string' ? document.createTextNode(c) : c);
   }
   return e;

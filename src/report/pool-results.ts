@@ -1,5 +1,5 @@
 import { paperTable2, TABLE2_ROWS, type Table2Row } from './paper-tables';
-import type { Table1Cell, Table1Result } from './table1-report';
+import { summariseTable1, type Table1Cell, type Table1Result } from './table1-report';
 import { totalVariation, type Table2Result, type Table2RowResult } from './table2-report';
 
 /**
@@ -64,16 +64,5 @@ export function poolTable1(results: readonly Table1Result[], minExposureS = 30):
       meanDurationRelDiff: mean !== null && c0.paperAvgS !== null ? (mean - c0.paperAvgS) / c0.paperAvgS : null,
     };
   });
-  let qualifying = 0, within = 0, wSum = 0, wTot = 0;
-  let maxDiff: number | null = null;
-  for (const c of cells) {
-    if (c.shareDiff === null) continue;
-    wSum += Math.abs(c.shareDiff) * c.exposureS;
-    wTot += c.exposureS;
-    if (c.exposureS < minExposureS) continue;
-    qualifying++;
-    if (Math.abs(c.shareDiff) <= 0.05) within++;
-    maxDiff = Math.max(maxDiff ?? 0, Math.abs(c.shareDiff));
-  }
-  return { cells, minExposureS, qualifying, withinShare: within, maxShareDiff: maxDiff, weightedShareDiff: wTot > 0 ? wSum / wTot : null };
+  return summariseTable1(cells, minExposureS);
 }

@@ -97,6 +97,15 @@ export function computeTable1(trace: Trace, minExposureS = 30): Table1Result {
       });
     }
   }
+  return summariseTable1(cells, minExposureS);
+}
+
+/**
+ * The distance of Table 1 cells from the paper: how many cells with at least `minExposureS`
+ * seconds present are within 5 percentage points, the largest difference among them, and the
+ * exposure-weighted mean absolute difference over every cell with a share.
+ */
+export function summariseTable1(cells: Table1Cell[], minExposureS: number): Table1Result {
   let qualifying = 0;
   let within = 0;
   let maxDiff: number | null = null;

@@ -1,5 +1,6 @@
 import { configWith } from '../sim/config/defaults';
 import { getScene } from '../sim/scene/scene-registry';
+import { planTiles } from '../sim/scene/scene-tiling';
 import { Simulation } from '../sim/simulation';
 import type { NeighbourIndex } from '../sim/spatial/neighbour-index';
 import { Flag } from '../sim/world/world';
@@ -21,6 +22,35 @@ export class FullWorkload {
     if (options.scale !== undefined) crowd.scale = options.scale;
     const cfg = configWith({ seed, scene: this.scene, crowd });
     this.sim = new Simulation(cfg, getScene(this.scene), options.index ? { index: options.index } : {});
+  }
+
+  /**
+   * Subjects to ask for so that the scene's planned crowd (subjects plus passers-by plus waiting
+   * others, as the tiling plans them at `scale`) is as close as possible to `people`: the issue
+   * sizes the full workload in people, while scenes are sized by subjects (the street plans about
+   * 0.75 passers-by per subject). A binary search over the tile plan, which builds no world.
+   */
+  static subjectsForPeople(people: number, sceneName = 'street', scale = 1): number {
+    if (!Number.isInteger(people) || people < 0) throw new RangeError(`people = ${people}; expected a whole number >= 0`);
+    const scene = getScene(sceneName);
+    const planned = (subjects: number): number => {
+      const p = planTiles(scene, scale, subjects);
+      let n = 0;
+      for (const v of p.subjectsPerTile) n += v;
+      for (const v of p.flowCounts) n += v;
+      for (const v of p.othersPerTile) n += v;
+      return n;
+    };
+    let lo = 0;
+    let hi = people;
+    while (lo < hi) {
+      const mid = Math.floor((lo + hi) / 2);
+      if (planned(mid) < people) lo = mid + 1;
+      else hi = mid;
+    }
+    // lo: fewest subjects reaching `people`; one fewer may be closer.
+    if (lo > 0 && people - planned(lo - 1) < planned(lo) - people) return lo - 1;
+    return lo;
   }
 
   /** One 60 Hz step of everything. */

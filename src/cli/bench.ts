@@ -19,7 +19,8 @@ import { PAIR_CLASSES } from '../bench/pair-classification';
 
 const SPEC: Record<string, OptionSpec> = {
   workload: { type: 'string', choices: ['perception', 'full', 'all'], describe: 'which workload to run (default all)' },
-  agents: { type: 'string', describe: 'agents (perception) or subjects (full): one number or a comma list, each 1..1000000 (default 1000,10000,100000)' },
+  agents: { type: 'string', describe: 'agents (perception) or people (full; see --size): one number or a comma list, each 1..1000000 (default 1000,10000,100000)' },
+  size: { type: 'string', choices: ['people', 'subjects'], describe: 'what N counts in the full workload: people (subjects + passers-by, the default) or subjects' },
   json: { type: 'boolean', describe: 'one JSON object per line instead of a table' },
   steps: { type: 'number', integer: true, min: 5, max: 100000, describe: 'timed steps per measurement (default 50 perception; full 60, 20 from 50,000 subjects)' },
   warmup: { type: 'number', integer: true, min: 0, max: 100000, describe: 'untimed steps first (default 30 perception; full 120, 20 from 50,000 subjects)' },
@@ -146,11 +147,12 @@ function sameCounts(a: Int32Array, b: Int32Array): boolean {
 
 function runFull(n: number, o: Options): Row {
   const t0 = performance.now();
-  const w = new FullWorkload(n, o.seed, { scene: o.scene });
+  const subjects = o.size === 'people' ? FullWorkload.subjectsForPeople(n, o.scene) : n;
+  const w = new FullWorkload(subjects, o.seed, { scene: o.scene });
   const buildMs = performance.now() - t0;
   const step = () => w.step();
-  // Large crowds take about half a second a step: fewer steps by default.
-  const big = n >= 50000;
+  // Large crowds take a large part of a second a step: fewer steps by default.
+  const big = subjects >= 50000 || (o.size === 'people' && n >= 50000);
   const warmup = o.fullWarmup ?? (big ? 20 : 120);
   const steps = o.fullSteps ?? (big ? 20 : 60);
   const heapSteps = o.heapSteps ?? (big ? 60 : 1000);
@@ -165,6 +167,7 @@ function runFull(n: number, o: Options): Row {
     workload: 'full',
     scene: w.scene,
     agents: n,
+    size: o.size,
     people: pop.people,
     subjects: pop.subjects,
     entities: pop.entities,
@@ -197,6 +200,8 @@ interface Options {
   referenceSteps: number;
   seed: number;
   scene: string;
+  /** What N counts in the full workload. */
+  size: 'people' | 'subjects';
 }
 
 function parseAgents(raw: string | undefined): number[] {
@@ -227,6 +232,7 @@ function options(argv: string[]): Options | null {
     referenceSteps: (o['reference-steps'] as number | undefined) ?? 10,
     seed: (o.seed as number | undefined) ?? 1,
     scene: (o.scene as string | undefined) ?? 'street',
+    size: (o.size as 'people' | 'subjects' | undefined) ?? 'people',
   };
 }
 
@@ -234,6 +240,7 @@ const COLUMNS: [string, string][] = [
   ['workload', 'workload'],
   ['agents', 'N'],
   ['people', 'people'],
+  ['subjects', 'subjects'],
   ['msPerStepMedian', 'ms/step'],
   ['msPerStepMin', 'min'],
   ['msPerStepP90', 'p90'],
@@ -282,9 +289,20 @@ function main(argv: string[]): number {
       if (o.json) process.stdout.write(`${JSON.stringify(row)}\n`);
     }
   }
+  const full = rows.filter((r) => r.workload === 'full' && typeof r.usPerPersonMedian === 'number');
+  if (full.length >= 2) {
+    // The issue's scaling target: cost per person from the smallest to the largest crowd.
+    const a = full[0]!, b = full[full.length - 1]!;
+    const growth = r3((b.usPerPersonMedian as number) / (a.usPerPersonMedian as number));
+    const summary = { workload: 'full-scaling', fromPeople: a.people, toPeople: b.people, usPerPersonFrom: a.usPerPersonMedian, usPerPersonTo: b.usPerPersonMedian, costPerPersonGrowth: growth };
+    rows.push(summary);
+    if (o.json) process.stdout.write(`${JSON.stringify(summary)}\n`);
+  }
   if (!o.json) {
-    printTable(rows);
-    process.stdout.write(`\nperception: N agents at 0.1/m^2, 1.3 m/s, pairs within 7.6 m classified into ${PAIR_CLASSES} zone x view classes (blind cones dropped); ms/step = motion + grid rebuild + all-pairs kernel; query-path = the same via NeighbourIndex.query per agent; O(n^2) ref = BruteForceIndex (N <= ${o.referenceMax}).\nfull: Simulation of scene ${o.scene} with N subjects at 60 Hz. cpu ms = process CPU time per step (mean), immune to waiting for a core on a shared machine; heap after global.gc().\n`);
+    printTable(rows.filter((r) => r.workload !== 'full-scaling'));
+    const sc = rows.find((r) => r.workload === 'full-scaling');
+    if (sc) process.stdout.write(`\nfull: cost per person ${String(sc.usPerPersonFrom)} us at ${String(sc.fromPeople)} people -> ${String(sc.usPerPersonTo)} us at ${String(sc.toPeople)} people: x${String(sc.costPerPersonGrowth)}\n`);
+    process.stdout.write(`\nperception: N agents at 0.1/m^2, 1.3 m/s, pairs within 7.6 m classified into ${PAIR_CLASSES} zone x view classes (blind cones dropped); ms/step = motion + grid rebuild + all-pairs kernel; query-path = the same via NeighbourIndex.query per agent; O(n^2) ref = BruteForceIndex (N <= ${o.referenceMax}).\nfull: Simulation of scene ${o.scene} with N ${o.size === 'people' ? 'people (subjects chosen so that the planned crowd is N)' : 'subjects'} at 60 Hz, everything on. cpu ms = process CPU time per step (mean), immune to waiting for a core on a shared machine; heap after global.gc().\n`);
   }
   return 0;
 }

@@ -9,7 +9,8 @@ const TAU = TWO_PI;
 const MODE_RANDOM = GazeMode.random;
 
 /** Beyond this yaw from the body facing (150 degrees) a target counts as behind. */
-const BEHIND = 150 * DEG;
+export const BEHIND_YAW = 150 * DEG;
+const BEHIND = BEHIND_YAW;
 
 /**
  * The desired gaze direction of a person: the direction from its eyes (position at eye height

@@ -1,11 +1,11 @@
 import type { SimConfig } from '../config/config-schema';
 import type { Rng } from '../random/rng-streams';
 import type { SimContext, SimSystem } from '../sim-context';
+import { datan2, TWO_PI, wrapAngle } from '../math/det-math';
 import { Flag, GazeMode, type World } from '../world/world';
 import { AngularProfile } from './angular-profile';
 import { BlinkController } from './blink-controller';
-import { EyeController } from './eye-controller';
-import { GazeDirection } from './gaze-direction';
+import { BEHIND_YAW } from './gaze-direction';
 import { HeadController } from './head-controller';
 import { isMidBlink } from './realised-pose';
 import { realisationParams, type RealisationParams } from './realisation-params';
@@ -20,6 +20,11 @@ const REL_EPS_M = 1e-9;
 const YAW_EPS = 1e-12;
 // Imported constants copied into locals once (module bindings can be accessor calls in the hot loop).
 const MODE_RANDOM = GazeMode.random;
+const MODE_NONE = GazeMode.none;
+const BEHIND = BEHIND_YAW;
+const TAU = TWO_PI;
+const atan2 = datan2;
+const wrap = wrapAngle;
 const PERSON_MASK = Flag.active | Flag.person;
 const SUBJECT = Flag.subject;
 
@@ -50,10 +55,8 @@ const SUBJECT = Flag.subject;
 export class RealisationSystem implements SimSystem {
   private readonly state = new RealisationState();
   private readonly profile = new AngularProfile();
-  private readonly direction = new GazeDirection();
   private readonly torso = new TorsoController(this.profile);
   private readonly head = new HeadController(this.profile);
-  private readonly eyes = new EyeController(this.profile);
   private readonly blinks = new BlinkController();
   private params: RealisationParams;
   private paramsFor: SimConfig;
@@ -91,78 +94,140 @@ export class RealisationSystem implements SimSystem {
     const time = ctx.time;
     const dt = ctx.dt;
     const events = ctx.events;
-    const flags = world.flags;
     const ambientEvents = p.ambientEvents;
     const headLatencyS = p.headLatencyS;
-    const headUp = p.headUp;
-    const headYawRange = p.headYawRange;
     const peaks = this.peaks;
-    // Doubles reach the controllers through their preallocated io arrays, never as call
-    // arguments or return values (a double crossing a call that is not inlined is boxed on the
-    // heap): the loop allocates nothing. Per-step values are written once here.
-    const dir = this.direction;
-    const dio = dir.io;
+    // Configuration values used per person, read once per step (same doubles, so same results).
+    const eyeYawRange = p.eyeYawRange;
+    const eyeUp = p.eyeUp;
+    const eyeDown = p.eyeDown;
+    const headYawRange = p.headYawRange;
+    const headUp = p.headUp;
+    const headDown = p.headDown;
+    const headAlignment = p.headAlignment;
+    const torsoYawRange = p.torsoYawRange;
+    const torsoThreshold = p.torsoThreshold;
+    const torsoMinGazeS = p.torsoMinGazeS;
+    const reach = headYawRange + eyeYawRange;
+    // World and state arrays as locals (nothing in this loop grows the world: listeners only read).
+    const flags = world.flags;
+    const wUid = world.uid;
+    const gazeMode = world.gazeMode;
+    const gazeStartA = world.gazeStart;
+    const gazeEndA = world.gazeEnd;
+    const gazeTarget = world.gazeTarget;
+    const gazePointX = world.gazePointX;
+    const gazePointY = world.gazePointY;
+    const gazePointH = world.gazePointH;
+    const posX = world.posX;
+    const posY = world.posY;
+    const lookH = world.lookH;
+    const bodyYawA = world.bodyYaw;
+    const torsoYaw = world.torsoYaw;
+    const headYaw = world.headYaw;
+    const headPitch = world.headPitch;
+    const eyeYaw = world.eyeYaw;
+    const eyePitch = world.eyePitch;
+    const speedClass = world.speedClass;
+    const lid = world.lid;
+    const sUid = st.uid;
+    const lastGazeStart = st.lastGazeStart;
+    const lastGazeMode = st.lastGazeMode;
+    const lastGazeTarget = st.lastGazeTarget;
+    const headStartAt = st.headStartAt;
+    const headGoalYaw = st.headGoalYaw;
+    const headGoalPitch = st.headGoalPitch;
+    const torsoGoal = st.torsoGoal;
+    const lastRelX = st.lastRelX;
+    const lastRelY = st.lastRelY;
+    const lastRelH = st.lastRelH;
+    const lastBodyYaw = st.lastBodyYaw;
+    const torsoVel = st.torsoVel;
+    const headVelYaw = st.headVelYaw;
+    const headVelPitch = st.headVelPitch;
+    const gazeVelYaw = st.gazeVelYaw;
+    const gazeVelPitch = st.gazeVelPitch;
+    const pendingBlinkAt = st.pendingBlinkAt;
+    const nextSpontaneousAt = st.nextSpontaneousAt;
+    const blinkStart = st.blinkStart;
+    const blinkEnd = st.blinkEnd;
+    // Rare work (a new gaze shift, a blink) goes through the controllers, doubles through their io arrays.
     const torso = this.torso;
     const tio = torso.io;
     const head = this.head;
     const hio = head.io;
-    const eyes = this.eyes;
-    const eio = eyes.io;
     const blinks = this.blinks;
     const bio = blinks.io;
     bio[0] = time;
-    tio[7] = dt;
-    hio[8] = dt;
-    eio[7] = dt;
     for (let slot = 0; slot < world.count; slot++) {
       const f = flags[slot]!;
       if ((f & PERSON_MASK) !== PERSON_MASK) continue;
-      if (st.uid[slot] !== world.uid[slot]) this.initPerson(ctx, slot);
-      const mode = world.gazeMode[slot]!;
-      const emit = (f & SUBJECT) !== 0 || ambientEvents;
+      if (sUid[slot] !== wUid[slot]) this.initPerson(ctx, slot);
+      const mode = gazeMode[slot]!;
 
-      const gazeStart = world.gazeStart[slot]!;
-      const shift = gazeStart !== st.lastGazeStart[slot] || mode !== st.lastGazeMode[slot] || world.gazeTarget[slot] !== st.lastGazeTarget[slot];
-      let following = time > st.headStartAt[slot]! + TIME_EPS;
-      const relX = world.gazePointX[slot]! - world.posX[slot]!;
-      const relY = world.gazePointY[slot]! - world.posY[slot]!;
-      const relH = world.gazePointH[slot]! - world.lookH[slot]!;
-      const bodyYaw = world.bodyYaw[slot]!;
+      const gazeStart = gazeStartA[slot]!;
+      const shift = gazeStart !== lastGazeStart[slot] || mode !== lastGazeMode[slot] || gazeTarget[slot] !== lastGazeTarget[slot];
+      let following = time > headStartAt[slot]! + TIME_EPS;
+      const relX = gazePointX[slot]! - posX[slot]!;
+      const relY = gazePointY[slot]! - posY[slot]!;
+      const relH = gazePointH[slot]! - lookH[slot]!;
+      const bodyYaw = bodyYawA[slot]!;
 
       // Fast path: everything at rest on its goal, and neither the intention nor the gaze point
       // relative to the person nor the body facing changed (to within 1e-9 m / 1e-12 rad) since
       // the last full update: nothing would move. Typical of people looking ahead as they walk.
       if (
         !shift && following &&
-        st.torsoVel[slot] === 0 && st.headVelYaw[slot] === 0 && st.headVelPitch[slot] === 0 &&
-        st.gazeVelYaw[slot] === 0 && st.gazeVelPitch[slot] === 0 &&
-        Math.abs(relX - st.lastRelX[slot]!) <= REL_EPS_M && Math.abs(relY - st.lastRelY[slot]!) <= REL_EPS_M &&
-        Math.abs(relH - st.lastRelH[slot]!) <= REL_EPS_M && Math.abs(bodyYaw - st.lastBodyYaw[slot]!) <= YAW_EPS
+        torsoVel[slot] === 0 && headVelYaw[slot] === 0 && headVelPitch[slot] === 0 &&
+        gazeVelYaw[slot] === 0 && gazeVelPitch[slot] === 0 &&
+        Math.abs(relX - lastRelX[slot]!) <= REL_EPS_M && Math.abs(relY - lastRelY[slot]!) <= REL_EPS_M &&
+        Math.abs(relH - lastRelH[slot]!) <= REL_EPS_M && Math.abs(bodyYaw - lastBodyYaw[slot]!) <= YAW_EPS
       ) {
-        blinks.updateFromIo(world, st, slot, p, emit, events);
+        // Blinks (see the end of the loop).
+        const pb = pendingBlinkAt[slot]!;
+        if ((pb < 0 || time < pb) && time < nextSpontaneousAt[slot]! && !(time >= blinkStart[slot]! && time < blinkEnd[slot]!)) lid[slot] = 0;
+        else blinks.updateFromIo(world, st, slot, p, (f & SUBJECT) !== 0 || ambientEvents, events);
         continue;
       }
-      st.lastRelX[slot] = relX;
-      st.lastRelY[slot] = relY;
-      st.lastRelH[slot] = relH;
-      st.lastBodyYaw[slot] = bodyYaw;
+      lastRelX[slot] = relX;
+      lastRelY[slot] = relY;
+      lastRelH[slot] = relH;
+      lastBodyYaw[slot] = bodyYaw;
 
-      const t0 = world.torsoYaw[slot]!;
-      const hy0 = world.headYaw[slot]!;
-      const hp0 = world.headPitch[slot]!;
-      dio[0] = t0 + hy0 + world.eyeYaw[slot]!;
-      dir.computeFromIo(world, slot);
-      const dirYaw = dio[1]!;
-      const dirPitch = dio[2]!;
-      const plannedS = world.gazeEnd[slot]! - gazeStart;
+      const t0 = torsoYaw[slot]!;
+      const hy0 = headYaw[slot]!;
+      const hp0 = headPitch[slot]!;
+      const ey0 = eyeYaw[slot]!;
+      const ep0 = eyePitch[slot]!;
+
+      // Desired gaze direction (GazeDirection.computeFromIo, inlined; relX/Y/H are its dx, dy, dh).
+      let dirYaw = 0;
+      let dirPitch = 0;
+      if (mode !== MODE_NONE) {
+        const horiz = Math.sqrt(relX * relX + relY * relY);
+        if (horiz > 1e-9) {
+          dirYaw = wrap(atan2(relY, relX) - bodyYaw);
+          if (dirYaw > BEHIND || dirYaw < -BEHIND) {
+            const nearYaw = t0 + hy0 + ey0;
+            const alt = dirYaw > 0 ? dirYaw - TAU : dirYaw + TAU;
+            const dAlt = alt - nearYaw;
+            const dYaw = dirYaw - nearYaw;
+            if (dAlt * dAlt < dYaw * dYaw) dirYaw = alt;
+          }
+        }
+        // datan2(dh, horiz) is exactly +0 for dh = 0 and positive for dh > 0 (clamped to 0 for idle
+        // modes): the arctangent is needed only for a point below the eyes, or above for `random`.
+        if (relH < 0 || (relH > 0 && mode === MODE_RANDOM)) dirPitch = atan2(relH, horiz);
+      }
+      const plannedS = gazeEndA[slot]! - gazeStart;
 
       // A new gaze shift: a new gaze started, or the mode or the target changed.
       if (shift) {
-        st.lastGazeStart[slot] = gazeStart;
-        st.lastGazeMode[slot] = mode;
-        st.lastGazeTarget[slot] = world.gazeTarget[slot]!;
+        lastGazeStart[slot] = gazeStart;
+        lastGazeMode[slot] = mode;
+        lastGazeTarget[slot] = gazeTarget[slot]!;
         const startAt = time + headLatencyS;
-        st.headStartAt[slot] = startAt;
+        headStartAt[slot] = startAt;
         following = false;
         // Planned head movement as seen from the body: the head's final orientation with the torso
         // at its goal for this gaze, against where the head is now.
@@ -178,46 +243,187 @@ export class RealisationSystem implements SimSystem {
       }
 
       // Peak speeds and accelerations of this person's speed class (see setPeaks).
-      const k = world.speedClass[slot]!;
+      const k = speedClass[slot]!;
       const row = (k < 3 ? k : 1) * 6;
       const idle = mode !== MODE_RANDOM;
 
-      // Torso: toward its goal for this gaze once the head latency has passed (held before).
+      // Torso (TorsoController, inlined): toward its goal for this gaze once the head latency has
+      // passed (held before); a 1-D AngularProfile step.
+      let tg = torsoGoal[slot]!;
       if (following) {
-        tio[0] = dirYaw; tio[1] = plannedS; tio[2] = t0;
-        torso.goalFromIo(p);
-        st.torsoGoal[slot] = tio[3]!;
+        const a = dirYaw < 0 ? -dirYaw : dirYaw;
+        if (a <= torsoThreshold) tg = 0;
+        else if (plannedS < torsoMinGazeS) tg = t0;
+        else {
+          const t = a - torsoThreshold;
+          tg = dirYaw < 0 ? -t : t;
+        }
+        if (tg < dirYaw - reach) tg = dirYaw - reach;
+        else if (tg > dirYaw + reach) tg = dirYaw + reach;
+        if (tg > torsoYawRange) tg = torsoYawRange;
+        else if (tg < -torsoYawRange) tg = -torsoYawRange;
+        torsoGoal[slot] = tg;
       }
-      tio[4] = st.torsoGoal[slot]!; tio[5] = peaks[row]!; tio[6] = peaks[row + 1]!;
-      torso.stepFromIo(world, st, slot, p);
-      const dT = tio[8]!;
+      let t1 = t0;
+      {
+        const peak = peaks[row]!;
+        const ex = tg - t0;
+        const d = Math.sqrt(ex * ex);
+        let vx = 0;
+        if (d <= 1e-12 || peak <= 0) {
+          if (d <= 1e-12) t1 = tg;
+        } else {
+          const accel = peaks[row + 1]!;
+          const ux = ex / d;
+          const along = torsoVel[slot]! * ux;
+          let s = along > 0 ? along : 0;
+          s += accel * dt;
+          const brake = Math.sqrt(2 * accel * d);
+          if (s > brake) s = brake;
+          if (s > peak) s = peak;
+          const len = s * dt;
+          if (len >= d) {
+            t1 = tg;
+            vx = ex / dt;
+          } else {
+            t1 = t0 + ux * len;
+            vx = ux * s;
+          }
+        }
+        if (t1 > torsoYawRange) t1 = torsoYawRange;
+        else if (t1 < -torsoYawRange) t1 = -torsoYawRange;
+        torsoYaw[slot] = t1;
+        torsoVel[slot] = vx;
+      }
+      const dT = t1 - t0;
 
-      // Head: after the latency it tracks the gaze (relative to the turned torso); before, it holds its goal.
-      // The held goal is kept relative to the body, so a torso still turning does not carry the head along.
-      const t1 = world.torsoYaw[slot]!;
+      // Head (HeadController, inlined): after the latency it tracks the gaze (relative to the
+      // turned torso); before, it holds its goal. The held goal is kept relative to the body, so a
+      // torso still turning does not carry the head along.
+      let hgp: number;
+      let hgyBody: number;
       if (following) {
-        hio[0] = dirYaw - t1; hio[1] = dirPitch;
-        head.goalFromIo(p);
-        st.headGoalYaw[slot] = hio[2]! + t1;
-        st.headGoalPitch[slot] = hio[3]!;
+        const gazeYaw = dirYaw - t1;
+        const a = gazeYaw < 0 ? -gazeYaw : gazeYaw;
+        const minYaw = a > eyeYawRange ? a - eyeYawRange : 0;
+        let hy = minYaw + headAlignment * (a - minYaw);
+        if (hy > headYawRange) hy = headYawRange;
+        hgyBody = (gazeYaw < 0 ? -hy : hy) + t1;
+        let minPitch = 0;
+        if (dirPitch > eyeUp) minPitch = dirPitch - eyeUp;
+        else if (dirPitch < -eyeDown) minPitch = dirPitch + eyeDown;
+        const v = minPitch + headAlignment * (dirPitch - minPitch);
+        const lo = -headDown;
+        hgp = v < lo ? lo : v > headUp ? headUp : v;
+        headGoalYaw[slot] = hgyBody;
+        headGoalPitch[slot] = hgp;
+      } else {
+        hgyBody = headGoalYaw[slot]!;
+        hgp = headGoalPitch[slot]!;
       }
       const headCap = idle ? (hp0 > 0 ? hp0 : 0) : headUp;
-      let hgp = st.headGoalPitch[slot]!;
       if (hgp > headCap) hgp = headCap;
-      let hgy = st.headGoalYaw[slot]! - t1;
+      let hgy = hgyBody - t1;
       if (hgy > headYawRange) hgy = headYawRange;
       else if (hgy < -headYawRange) hgy = -headYawRange;
-      hio[4] = hgy; hio[5] = hgp; hio[6] = peaks[row + 2]!; hio[7] = peaks[row + 3]!; hio[9] = headCap;
-      head.stepFromIo(world, st, slot, p);
+      let hy1 = hy0;
+      let hp1 = hp0;
+      {
+        // 2-D AngularProfile step from (hy0, hp0) toward (hgy, hgp).
+        const peak = peaks[row + 2]!;
+        const ex = hgy - hy0;
+        const ey = hgp - hp0;
+        const d = Math.sqrt(ex * ex + ey * ey);
+        let vx = 0;
+        let vy = 0;
+        if (d <= 1e-12 || peak <= 0) {
+          if (d <= 1e-12) { hy1 = hgy; hp1 = hgp; }
+        } else {
+          const accel = peaks[row + 3]!;
+          const ux = ex / d;
+          const uy = ey / d;
+          const along = headVelYaw[slot]! * ux + headVelPitch[slot]! * uy;
+          let s = along > 0 ? along : 0;
+          s += accel * dt;
+          const brake = Math.sqrt(2 * accel * d);
+          if (s > brake) s = brake;
+          if (s > peak) s = peak;
+          const len = s * dt;
+          if (len >= d) {
+            hy1 = hgy; hp1 = hgp;
+            vx = ex / dt; vy = ey / dt;
+          } else {
+            hy1 = hy0 + ux * len; hp1 = hp0 + uy * len;
+            vx = ux * s; vy = uy * s;
+          }
+        }
+        if (hy1 < -headYawRange) hy1 = -headYawRange;
+        else if (hy1 > headYawRange) hy1 = headYawRange;
+        const up = headCap < headUp ? headCap : headUp;
+        const down = -headDown;
+        hp1 = hp1 < down ? down : hp1 > up ? up : hp1;
+        headYaw[slot] = hy1;
+        headPitch[slot] = hp1;
+        headVelYaw[slot] = vx;
+        headVelPitch[slot] = vy;
+      }
+      const dHY = hy1 - hy0;
+      const dHP = hp1 - hp0;
 
-      // Eyes: straight to the target now, counter-rotating against this step's head and torso motion.
-      const gp0 = hp0 + world.eyePitch[slot]!;
-      eio[0] = dirYaw; eio[1] = dirPitch; eio[2] = dT; eio[3] = hio[10]!; eio[4] = hio[11]!;
-      eio[5] = peaks[row + 4]!; eio[6] = peaks[row + 5]!;
-      eio[8] = idle ? (gp0 > 0 ? gp0 : 0) : Infinity;
-      eyes.stepFromIo(world, st, slot, p);
+      // Eyes (EyeController, inlined): straight to the target now, counter-rotating against this
+      // step's head and torso motion.
+      {
+        const pitchCapGp0 = hp0 + ep0;
+        const pitchCap = idle ? (pitchCapGp0 > 0 ? pitchCapGp0 : 0) : Infinity;
+        const gy0 = t1 - dT + (hy1 - dHY) + ey0;
+        const gp0 = hp1 - dHP + ep0;
+        const cy = dT + dHY;
+        const carried = Math.sqrt(cy * cy + dHP * dHP) / dt;
+        const eyePeak = peaks[row + 4]!;
+        const peak = eyePeak > carried ? eyePeak - carried : 0;
+        // 2-D AngularProfile step of the line of sight from (gy0, gp0) toward (dirYaw, dirPitch).
+        let ox = gy0;
+        let oy = gp0;
+        const ex = dirYaw - gy0;
+        const ey = dirPitch - gp0;
+        const d = Math.sqrt(ex * ex + ey * ey);
+        if (d <= 1e-12 || peak <= 0) {
+          if (d <= 1e-12) { ox = dirYaw; oy = dirPitch; }
+        } else {
+          const accel = peaks[row + 5]!;
+          const ux = ex / d;
+          const uy = ey / d;
+          const along = gazeVelYaw[slot]! * ux + gazeVelPitch[slot]! * uy;
+          let s = along > 0 ? along : 0;
+          s += accel * dt;
+          const brake = Math.sqrt(2 * accel * d);
+          if (s > brake) s = brake;
+          if (s > peak) s = peak;
+          const len = s * dt;
+          if (len >= d) {
+            ox = dirYaw; oy = dirPitch;
+          } else {
+            ox = gy0 + ux * len; oy = gp0 + uy * len;
+          }
+        }
+        const gp = oy < pitchCap ? oy : pitchCap;
+        const vy = ox - t1 - hy1;
+        const ey1 = vy < -eyeYawRange ? -eyeYawRange : vy > eyeYawRange ? eyeYawRange : vy;
+        const down = -eyeDown;
+        const vp = gp - hp1;
+        const ep1 = vp < down ? down : vp > eyeUp ? eyeUp : vp;
+        eyeYaw[slot] = ey1;
+        eyePitch[slot] = ep1;
+        // Actual line-of-sight velocity (after the range clamp), so the profile does not wind up.
+        gazeVelYaw[slot] = (t1 + hy1 + ey1 - gy0) / dt;
+        gazeVelPitch[slot] = (hp1 + ep1 - gp0) / dt;
+      }
 
-      blinks.updateFromIo(world, st, slot, p, emit, events);
+      // Blinks: the common case (nothing due, no blink in progress) is the lid open, as
+      // BlinkController.updateFromIo would set it; anything else goes through it.
+      const pb = pendingBlinkAt[slot]!;
+      if ((pb < 0 || time < pb) && time < nextSpontaneousAt[slot]! && !(time >= blinkStart[slot]! && time < blinkEnd[slot]!)) lid[slot] = 0;
+      else blinks.updateFromIo(world, st, slot, p, (f & SUBJECT) !== 0 || ambientEvents, events);
     }
   }
 

@@ -40,6 +40,16 @@ export class RealisationState {
   lastRelY = new Float64Array(0);
   lastRelH = new Float64Array(0);
   lastBodyYaw = new Float64Array(0);
+  /**
+   * Arctangents of the desired gaze direction for the relative gaze point in lastRelX/Y/H:
+   * `dirAtanYaw` = datan2(relY, relX) (valid with bit 1 of `dirCache`), `dirAtanPitch` =
+   * datan2(relH, horizontal distance) (bit 2), radians. Reused while that point stays the same to
+   * the bit (a person walking straight with its gaze point), since datan2 costs more than the rest
+   * of the direction.
+   */
+  dirCache = new Uint8Array(0);
+  dirAtanYaw = new Float64Array(0);
+  dirAtanPitch = new Float64Array(0);
 
   // Velocities of the profiles, radians per second.
   torsoVel = new Float64Array(0);
@@ -59,6 +69,11 @@ export class RealisationState {
   pendingBlinkAt = new Float64Array(0);
   /** Scheduled time of the next spontaneous blink (renewal process clock). */
   nextSpontaneousAt = new Float64Array(0);
+  /**
+   * Before this time nothing in the blink state of the slot can change and its lid is open
+   * (seconds; kept by RealisationSystem, NEVER_PAST_S: look at the blink state every step).
+   */
+  blinkWakeAt = new Float64Array(0);
 
   /**
    * Blink generator of each slot: its own stream `agent:<uid>:blink` for subjects, the shared
@@ -83,6 +98,9 @@ export class RealisationState {
     this.lastRelY = f64(this.lastRelY);
     this.lastRelH = f64(this.lastRelH);
     this.lastBodyYaw = f64(this.lastBodyYaw);
+    this.dirCache = (() => { const b = new Uint8Array(cap); b.set(this.dirCache); return b; })();
+    this.dirAtanYaw = f64(this.dirAtanYaw);
+    this.dirAtanPitch = f64(this.dirAtanPitch);
     this.torsoVel = f64(this.torsoVel);
     this.headVelYaw = f64(this.headVelYaw);
     this.headVelPitch = f64(this.headVelPitch);
@@ -93,6 +111,7 @@ export class RealisationState {
     this.blinkFrom = f64(this.blinkFrom);
     this.pendingBlinkAt = (() => { const b = new Float64Array(cap).fill(NO_PENDING_S); b.set(this.pendingBlinkAt); return b; })();
     this.nextSpontaneousAt = f64(this.nextSpontaneousAt);
+    this.blinkWakeAt = f64(this.blinkWakeAt);
     for (let i = this.blinkRng.length; i < cap; i++) this.blinkRng.push(null);
     this.capacity = cap;
   }

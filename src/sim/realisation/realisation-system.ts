@@ -1,5 +1,6 @@
 import type { SimConfig } from '../config/config-schema';
 import type { Rng } from '../random/rng-streams';
+import type { EventBus } from '../events/event-bus';
 import type { SimContext, SimSystem } from '../sim-context';
 import { datan2, TWO_PI, wrapAngle } from '../math/det-math';
 import { Flag, GazeMode, type World } from '../world/world';
@@ -25,6 +26,9 @@ const BEHIND = BEHIND_YAW;
 const TAU = TWO_PI;
 const atan2 = datan2;
 const wrap = wrapAngle;
+/** Bits of RealisationState.dirCache: dirAtanYaw, dirAtanPitch hold for lastRelX/Y(/H). */
+const CACHED_YAW = 1;
+const CACHED_PITCH = 2;
 const PERSON_MASK = Flag.active | Flag.person;
 const SUBJECT = Flag.subject;
 
@@ -147,10 +151,10 @@ export class RealisationSystem implements SimSystem {
     const headVelPitch = st.headVelPitch;
     const gazeVelYaw = st.gazeVelYaw;
     const gazeVelPitch = st.gazeVelPitch;
-    const pendingBlinkAt = st.pendingBlinkAt;
-    const nextSpontaneousAt = st.nextSpontaneousAt;
-    const blinkStart = st.blinkStart;
-    const blinkEnd = st.blinkEnd;
+    const dirCache = st.dirCache;
+    const dirAtanYaw = st.dirAtanYaw;
+    const dirAtanPitch = st.dirAtanPitch;
+    const blinkWakeAt = st.blinkWakeAt;
     // Rare work (a new gaze shift, a blink) goes through the controllers, doubles through their io arrays.
     const torso = this.torso;
     const tio = torso.io;
@@ -184,11 +188,15 @@ export class RealisationSystem implements SimSystem {
         Math.abs(relH - lastRelH[slot]!) <= REL_EPS_M && Math.abs(bodyYaw - lastBodyYaw[slot]!) <= YAW_EPS
       ) {
         // Blinks (see the end of the loop).
-        const pb = pendingBlinkAt[slot]!;
-        if ((pb < 0 || time < pb) && time < nextSpontaneousAt[slot]! && !(time >= blinkStart[slot]! && time < blinkEnd[slot]!)) lid[slot] = 0;
-        else blinks.updateFromIo(world, st, slot, p, (f & SUBJECT) !== 0 || ambientEvents, events);
+        if (time < blinkWakeAt[slot]!) lid[slot] = 0;
+        else this.blinkStep(world, slot, (f & SUBJECT) !== 0 || ambientEvents, events);
         continue;
       }
+      // The arctangents of the last full update still hold if the relative gaze point is the same
+      // to the bit (datan2 depends only on its arguments; it does not tell -0 from +0).
+      let cache = dirCache[slot]!;
+      if (relX !== lastRelX[slot] || relY !== lastRelY[slot]) cache = 0;
+      else if (relH !== lastRelH[slot]) cache &= ~CACHED_PITCH;
       lastRelX[slot] = relX;
       lastRelY[slot] = relY;
       lastRelH[slot] = relH;
@@ -206,7 +214,14 @@ export class RealisationSystem implements SimSystem {
       if (mode !== MODE_NONE) {
         const horiz = Math.sqrt(relX * relX + relY * relY);
         if (horiz > 1e-9) {
-          dirYaw = wrap(atan2(relY, relX) - bodyYaw);
+          let bearing: number;
+          if ((cache & CACHED_YAW) !== 0) bearing = dirAtanYaw[slot]!;
+          else {
+            bearing = atan2(relY, relX);
+            dirAtanYaw[slot] = bearing;
+            cache |= CACHED_YAW;
+          }
+          dirYaw = wrap(bearing - bodyYaw);
           if (dirYaw > BEHIND || dirYaw < -BEHIND) {
             const nearYaw = t0 + hy0 + ey0;
             const alt = dirYaw > 0 ? dirYaw - TAU : dirYaw + TAU;
@@ -217,7 +232,15 @@ export class RealisationSystem implements SimSystem {
         }
         // datan2(dh, horiz) is exactly +0 for dh = 0 and positive for dh > 0 (clamped to 0 for idle
         // modes): the arctangent is needed only for a point below the eyes, or above for `random`.
-        if (relH < 0 || (relH > 0 && mode === MODE_RANDOM)) dirPitch = atan2(relH, horiz);
+        if (relH < 0 || (relH > 0 && mode === MODE_RANDOM)) {
+          if ((cache & CACHED_PITCH) !== 0) dirPitch = dirAtanPitch[slot]!;
+          else {
+            dirPitch = atan2(relH, horiz);
+            dirAtanPitch[slot] = dirPitch;
+            cache |= CACHED_PITCH;
+          }
+        }
+        dirCache[slot] = cache;
       }
       const plannedS = gazeEndA[slot]! - gazeStart;
 
@@ -240,6 +263,7 @@ export class RealisationSystem implements SimSystem {
         const ap = hio[3]! - hp0;
         bio[3] = time; bio[4] = startAt; bio[5] = Math.sqrt(ay * ay + ap * ap);
         blinks.onGazeShiftFromIo(st, slot, p);
+        blinkWakeAt[slot] = NEVER_PAST_S;
       }
 
       // Peak speeds and accelerations of this person's speed class (see setPeaks).
@@ -419,12 +443,32 @@ export class RealisationSystem implements SimSystem {
         gazeVelPitch[slot] = (hp1 + ep1 - gp0) / dt;
       }
 
-      // Blinks: the common case (nothing due, no blink in progress) is the lid open, as
-      // BlinkController.updateFromIo would set it; anything else goes through it.
-      const pb = pendingBlinkAt[slot]!;
-      if ((pb < 0 || time < pb) && time < nextSpontaneousAt[slot]! && !(time >= blinkStart[slot]! && time < blinkEnd[slot]!)) lid[slot] = 0;
-      else blinks.updateFromIo(world, st, slot, p, (f & SUBJECT) !== 0 || ambientEvents, events);
+      // Blinks: before the wake time nothing is due and no blink is in progress, so the lid is
+      // open (as BlinkController.updateFromIo would set it).
+      if (time < blinkWakeAt[slot]!) lid[slot] = 0;
+      else this.blinkStep(world, slot, (f & SUBJECT) !== 0 || ambientEvents, events);
     }
+  }
+
+  /**
+   * The blinks of `slot` for this step (BlinkController.updateFromIo, step time in its io[0]),
+   * then its wake time: the earliest time anything is due (a pending gaze-evoked blink, the next
+   * spontaneous one) once no blink is in progress, NEVER_PAST_S (look every step) during a blink.
+   * Until then the lid stays open without a look at the blink state: pendingBlinkAt,
+   * nextSpontaneousAt and blinkEnd change only here, on a gaze shift and at initPerson (both of
+   * which reset the wake time).
+   */
+  private blinkStep(world: World, slot: number, emit: boolean, events: EventBus): void {
+    const st = this.state;
+    this.blinks.updateFromIo(world, st, slot, this.params, emit, events);
+    const time = this.blinks.io[0]!;
+    let wake = NEVER_PAST_S;
+    if (time >= st.blinkEnd[slot]!) {
+      const pending = st.pendingBlinkAt[slot]!;
+      const due = st.nextSpontaneousAt[slot]!;
+      wake = pending >= 0 && pending < due ? pending : due;
+    }
+    st.blinkWakeAt[slot] = wake;
   }
 
   /**
@@ -473,6 +517,8 @@ export class RealisationSystem implements SimSystem {
     st.lastRelY[slot] = UNSET_FAR;
     st.lastRelH[slot] = UNSET_FAR;
     st.lastBodyYaw[slot] = UNSET_FAR;
+    st.dirCache[slot] = 0;
+    st.blinkWakeAt[slot] = NEVER_PAST_S;
     this.blinks.initSpontaneous(st, slot, ctx.time, this.params);
   }
 }

@@ -155,6 +155,12 @@ export class RealisationSystem implements SimSystem {
     const dirAtanYaw = st.dirAtanYaw;
     const dirAtanPitch = st.dirAtanPitch;
     const blinkWakeAt = st.blinkWakeAt;
+    const pendingBlinkAt = st.pendingBlinkAt;
+    const nextSpontaneousAt = st.nextSpontaneousAt;
+    const blinkStart = st.blinkStart;
+    const blinkEnd = st.blinkEnd;
+    const blinkFrom = st.blinkFrom;
+    const closeFraction = p.closeFraction;
     // Rare work (a new gaze shift, a blink) goes through the controllers, doubles through their io arrays.
     const torso = this.torso;
     const tio = torso.io;
@@ -180,273 +186,292 @@ export class RealisationSystem implements SimSystem {
       // Fast path: everything at rest on its goal, and neither the intention nor the gaze point
       // relative to the person nor the body facing changed (to within 1e-9 m / 1e-12 rad) since
       // the last full update: nothing would move. Typical of people looking ahead as they walk.
-      if (
+      const atRest =
         !shift && following &&
         torsoVel[slot] === 0 && headVelYaw[slot] === 0 && headVelPitch[slot] === 0 &&
         gazeVelYaw[slot] === 0 && gazeVelPitch[slot] === 0 &&
         Math.abs(relX - lastRelX[slot]!) <= REL_EPS_M && Math.abs(relY - lastRelY[slot]!) <= REL_EPS_M &&
-        Math.abs(relH - lastRelH[slot]!) <= REL_EPS_M && Math.abs(bodyYaw - lastBodyYaw[slot]!) <= YAW_EPS
-      ) {
-        // Blinks (see the end of the loop).
-        if (time < blinkWakeAt[slot]!) lid[slot] = 0;
-        else this.blinkStep(world, slot, (f & SUBJECT) !== 0 || ambientEvents, events);
-        continue;
-      }
-      // The arctangents of the last full update still hold if the relative gaze point is the same
-      // to the bit (datan2 depends only on its arguments; it does not tell -0 from +0).
-      let cache = dirCache[slot]!;
-      if (relX !== lastRelX[slot] || relY !== lastRelY[slot]) cache = 0;
-      else if (relH !== lastRelH[slot]) cache &= ~CACHED_PITCH;
-      lastRelX[slot] = relX;
-      lastRelY[slot] = relY;
-      lastRelH[slot] = relH;
-      lastBodyYaw[slot] = bodyYaw;
+        Math.abs(relH - lastRelH[slot]!) <= REL_EPS_M && Math.abs(bodyYaw - lastBodyYaw[slot]!) <= YAW_EPS;
+      if (!atRest) {
+        // The arctangents of the last full update still hold if the relative gaze point is the same
+        // to the bit (datan2 depends only on its arguments; it does not tell -0 from +0).
+        let cache = dirCache[slot]!;
+        if (relX !== lastRelX[slot] || relY !== lastRelY[slot]) cache = 0;
+        else if (relH !== lastRelH[slot]) cache &= ~CACHED_PITCH;
+        lastRelX[slot] = relX;
+        lastRelY[slot] = relY;
+        lastRelH[slot] = relH;
+        lastBodyYaw[slot] = bodyYaw;
 
-      const t0 = torsoYaw[slot]!;
-      const hy0 = headYaw[slot]!;
-      const hp0 = headPitch[slot]!;
-      const ey0 = eyeYaw[slot]!;
-      const ep0 = eyePitch[slot]!;
+        const t0 = torsoYaw[slot]!;
+        const hy0 = headYaw[slot]!;
+        const hp0 = headPitch[slot]!;
+        const ey0 = eyeYaw[slot]!;
+        const ep0 = eyePitch[slot]!;
 
-      // Desired gaze direction (GazeDirection.computeFromIo, inlined; relX/Y/H are its dx, dy, dh).
-      let dirYaw = 0;
-      let dirPitch = 0;
-      if (mode !== MODE_NONE) {
-        const horiz = Math.sqrt(relX * relX + relY * relY);
-        if (horiz > 1e-9) {
-          let bearing: number;
-          if ((cache & CACHED_YAW) !== 0) bearing = dirAtanYaw[slot]!;
+        // Desired gaze direction (GazeDirection.computeFromIo, inlined; relX/Y/H are its dx, dy, dh).
+        let dirYaw = 0;
+        let dirPitch = 0;
+        if (mode !== MODE_NONE) {
+          const horiz = Math.sqrt(relX * relX + relY * relY);
+          if (horiz > 1e-9) {
+            let bearing: number;
+            if ((cache & CACHED_YAW) !== 0) bearing = dirAtanYaw[slot]!;
+            else {
+              bearing = atan2(relY, relX);
+              dirAtanYaw[slot] = bearing;
+              cache |= CACHED_YAW;
+            }
+            dirYaw = wrap(bearing - bodyYaw);
+            if (dirYaw > BEHIND || dirYaw < -BEHIND) {
+              const nearYaw = t0 + hy0 + ey0;
+              const alt = dirYaw > 0 ? dirYaw - TAU : dirYaw + TAU;
+              const dAlt = alt - nearYaw;
+              const dYaw = dirYaw - nearYaw;
+              if (dAlt * dAlt < dYaw * dYaw) dirYaw = alt;
+            }
+          }
+          // datan2(dh, horiz) is exactly +0 for dh = 0 and positive for dh > 0 (clamped to 0 for idle
+          // modes): the arctangent is needed only for a point below the eyes, or above for `random`.
+          if (relH < 0 || (relH > 0 && mode === MODE_RANDOM)) {
+            if ((cache & CACHED_PITCH) !== 0) dirPitch = dirAtanPitch[slot]!;
+            else {
+              dirPitch = atan2(relH, horiz);
+              dirAtanPitch[slot] = dirPitch;
+              cache |= CACHED_PITCH;
+            }
+          }
+          dirCache[slot] = cache;
+        }
+        const plannedS = gazeEndA[slot]! - gazeStart;
+
+        // A new gaze shift: a new gaze started, or the mode or the target changed.
+        if (shift) {
+          lastGazeStart[slot] = gazeStart;
+          lastGazeMode[slot] = mode;
+          lastGazeTarget[slot] = gazeTarget[slot]!;
+          const startAt = time + headLatencyS;
+          headStartAt[slot] = startAt;
+          following = false;
+          // Planned head movement as seen from the body: the head's final orientation with the torso
+          // at its goal for this gaze, against where the head is now.
+          tio[0] = dirYaw; tio[1] = plannedS; tio[2] = t0;
+          torso.goalFromIo(p);
+          const tg = tio[3]!;
+          hio[0] = dirYaw - tg; hio[1] = dirPitch;
+          head.goalFromIo(p);
+          const ay = tg + hio[2]! - (t0 + hy0);
+          const ap = hio[3]! - hp0;
+          bio[3] = time; bio[4] = startAt; bio[5] = Math.sqrt(ay * ay + ap * ap);
+          blinks.onGazeShiftFromIo(st, slot, p);
+          blinkWakeAt[slot] = NEVER_PAST_S;
+        }
+
+        // Peak speeds and accelerations of this person's speed class (see setPeaks).
+        const k = speedClass[slot]!;
+        const row = (k < 3 ? k : 1) * 6;
+        const idle = mode !== MODE_RANDOM;
+
+        // Torso (TorsoController, inlined): toward its goal for this gaze once the head latency has
+        // passed (held before); a 1-D AngularProfile step.
+        let tg = torsoGoal[slot]!;
+        if (following) {
+          const a = dirYaw < 0 ? -dirYaw : dirYaw;
+          if (a <= torsoThreshold) tg = 0;
+          else if (plannedS < torsoMinGazeS) tg = t0;
           else {
-            bearing = atan2(relY, relX);
-            dirAtanYaw[slot] = bearing;
-            cache |= CACHED_YAW;
+            const t = a - torsoThreshold;
+            tg = dirYaw < 0 ? -t : t;
           }
-          dirYaw = wrap(bearing - bodyYaw);
-          if (dirYaw > BEHIND || dirYaw < -BEHIND) {
-            const nearYaw = t0 + hy0 + ey0;
-            const alt = dirYaw > 0 ? dirYaw - TAU : dirYaw + TAU;
-            const dAlt = alt - nearYaw;
-            const dYaw = dirYaw - nearYaw;
-            if (dAlt * dAlt < dYaw * dYaw) dirYaw = alt;
-          }
+          if (tg < dirYaw - reach) tg = dirYaw - reach;
+          else if (tg > dirYaw + reach) tg = dirYaw + reach;
+          if (tg > torsoYawRange) tg = torsoYawRange;
+          else if (tg < -torsoYawRange) tg = -torsoYawRange;
+          torsoGoal[slot] = tg;
         }
-        // datan2(dh, horiz) is exactly +0 for dh = 0 and positive for dh > 0 (clamped to 0 for idle
-        // modes): the arctangent is needed only for a point below the eyes, or above for `random`.
-        if (relH < 0 || (relH > 0 && mode === MODE_RANDOM)) {
-          if ((cache & CACHED_PITCH) !== 0) dirPitch = dirAtanPitch[slot]!;
-          else {
-            dirPitch = atan2(relH, horiz);
-            dirAtanPitch[slot] = dirPitch;
-            cache |= CACHED_PITCH;
-          }
-        }
-        dirCache[slot] = cache;
-      }
-      const plannedS = gazeEndA[slot]! - gazeStart;
-
-      // A new gaze shift: a new gaze started, or the mode or the target changed.
-      if (shift) {
-        lastGazeStart[slot] = gazeStart;
-        lastGazeMode[slot] = mode;
-        lastGazeTarget[slot] = gazeTarget[slot]!;
-        const startAt = time + headLatencyS;
-        headStartAt[slot] = startAt;
-        following = false;
-        // Planned head movement as seen from the body: the head's final orientation with the torso
-        // at its goal for this gaze, against where the head is now.
-        tio[0] = dirYaw; tio[1] = plannedS; tio[2] = t0;
-        torso.goalFromIo(p);
-        const tg = tio[3]!;
-        hio[0] = dirYaw - tg; hio[1] = dirPitch;
-        head.goalFromIo(p);
-        const ay = tg + hio[2]! - (t0 + hy0);
-        const ap = hio[3]! - hp0;
-        bio[3] = time; bio[4] = startAt; bio[5] = Math.sqrt(ay * ay + ap * ap);
-        blinks.onGazeShiftFromIo(st, slot, p);
-        blinkWakeAt[slot] = NEVER_PAST_S;
-      }
-
-      // Peak speeds and accelerations of this person's speed class (see setPeaks).
-      const k = speedClass[slot]!;
-      const row = (k < 3 ? k : 1) * 6;
-      const idle = mode !== MODE_RANDOM;
-
-      // Torso (TorsoController, inlined): toward its goal for this gaze once the head latency has
-      // passed (held before); a 1-D AngularProfile step.
-      let tg = torsoGoal[slot]!;
-      if (following) {
-        const a = dirYaw < 0 ? -dirYaw : dirYaw;
-        if (a <= torsoThreshold) tg = 0;
-        else if (plannedS < torsoMinGazeS) tg = t0;
-        else {
-          const t = a - torsoThreshold;
-          tg = dirYaw < 0 ? -t : t;
-        }
-        if (tg < dirYaw - reach) tg = dirYaw - reach;
-        else if (tg > dirYaw + reach) tg = dirYaw + reach;
-        if (tg > torsoYawRange) tg = torsoYawRange;
-        else if (tg < -torsoYawRange) tg = -torsoYawRange;
-        torsoGoal[slot] = tg;
-      }
-      let t1 = t0;
-      {
-        const peak = peaks[row]!;
-        const ex = tg - t0;
-        const d = Math.sqrt(ex * ex);
-        let vx = 0;
-        if (d <= 1e-12 || peak <= 0) {
-          if (d <= 1e-12) t1 = tg;
-        } else {
-          const accel = peaks[row + 1]!;
-          const ux = ex / d;
-          const along = torsoVel[slot]! * ux;
-          let s = along > 0 ? along : 0;
-          s += accel * dt;
-          const brake = Math.sqrt(2 * accel * d);
-          if (s > brake) s = brake;
-          if (s > peak) s = peak;
-          const len = s * dt;
-          if (len >= d) {
-            t1 = tg;
-            vx = ex / dt;
+        let t1 = t0;
+        {
+          const peak = peaks[row]!;
+          const ex = tg - t0;
+          const d = Math.sqrt(ex * ex);
+          let vx = 0;
+          if (d <= 1e-12 || peak <= 0) {
+            if (d <= 1e-12) t1 = tg;
           } else {
-            t1 = t0 + ux * len;
-            vx = ux * s;
+            const accel = peaks[row + 1]!;
+            const ux = ex / d;
+            const along = torsoVel[slot]! * ux;
+            let s = along > 0 ? along : 0;
+            s += accel * dt;
+            const brake = Math.sqrt(2 * accel * d);
+            if (s > brake) s = brake;
+            if (s > peak) s = peak;
+            const len = s * dt;
+            if (len >= d) {
+              t1 = tg;
+              vx = ex / dt;
+            } else {
+              t1 = t0 + ux * len;
+              vx = ux * s;
+            }
           }
+          if (t1 > torsoYawRange) t1 = torsoYawRange;
+          else if (t1 < -torsoYawRange) t1 = -torsoYawRange;
+          torsoYaw[slot] = t1;
+          torsoVel[slot] = vx;
         }
-        if (t1 > torsoYawRange) t1 = torsoYawRange;
-        else if (t1 < -torsoYawRange) t1 = -torsoYawRange;
-        torsoYaw[slot] = t1;
-        torsoVel[slot] = vx;
-      }
-      const dT = t1 - t0;
+        const dT = t1 - t0;
 
-      // Head (HeadController, inlined): after the latency it tracks the gaze (relative to the
-      // turned torso); before, it holds its goal. The held goal is kept relative to the body, so a
-      // torso still turning does not carry the head along.
-      let hgp: number;
-      let hgyBody: number;
-      if (following) {
-        const gazeYaw = dirYaw - t1;
-        const a = gazeYaw < 0 ? -gazeYaw : gazeYaw;
-        const minYaw = a > eyeYawRange ? a - eyeYawRange : 0;
-        let hy = minYaw + headAlignment * (a - minYaw);
-        if (hy > headYawRange) hy = headYawRange;
-        hgyBody = (gazeYaw < 0 ? -hy : hy) + t1;
-        let minPitch = 0;
-        if (dirPitch > eyeUp) minPitch = dirPitch - eyeUp;
-        else if (dirPitch < -eyeDown) minPitch = dirPitch + eyeDown;
-        const v = minPitch + headAlignment * (dirPitch - minPitch);
-        const lo = -headDown;
-        hgp = v < lo ? lo : v > headUp ? headUp : v;
-        headGoalYaw[slot] = hgyBody;
-        headGoalPitch[slot] = hgp;
-      } else {
-        hgyBody = headGoalYaw[slot]!;
-        hgp = headGoalPitch[slot]!;
-      }
-      const headCap = idle ? (hp0 > 0 ? hp0 : 0) : headUp;
-      if (hgp > headCap) hgp = headCap;
-      let hgy = hgyBody - t1;
-      if (hgy > headYawRange) hgy = headYawRange;
-      else if (hgy < -headYawRange) hgy = -headYawRange;
-      let hy1 = hy0;
-      let hp1 = hp0;
-      {
-        // 2-D AngularProfile step from (hy0, hp0) toward (hgy, hgp).
-        const peak = peaks[row + 2]!;
-        const ex = hgy - hy0;
-        const ey = hgp - hp0;
-        const d = Math.sqrt(ex * ex + ey * ey);
-        let vx = 0;
-        let vy = 0;
-        if (d <= 1e-12 || peak <= 0) {
-          if (d <= 1e-12) { hy1 = hgy; hp1 = hgp; }
+        // Head (HeadController, inlined): after the latency it tracks the gaze (relative to the
+        // turned torso); before, it holds its goal. The held goal is kept relative to the body, so a
+        // torso still turning does not carry the head along.
+        let hgp: number;
+        let hgyBody: number;
+        if (following) {
+          const gazeYaw = dirYaw - t1;
+          const a = gazeYaw < 0 ? -gazeYaw : gazeYaw;
+          const minYaw = a > eyeYawRange ? a - eyeYawRange : 0;
+          let hy = minYaw + headAlignment * (a - minYaw);
+          if (hy > headYawRange) hy = headYawRange;
+          hgyBody = (gazeYaw < 0 ? -hy : hy) + t1;
+          let minPitch = 0;
+          if (dirPitch > eyeUp) minPitch = dirPitch - eyeUp;
+          else if (dirPitch < -eyeDown) minPitch = dirPitch + eyeDown;
+          const v = minPitch + headAlignment * (dirPitch - minPitch);
+          const lo = -headDown;
+          hgp = v < lo ? lo : v > headUp ? headUp : v;
+          headGoalYaw[slot] = hgyBody;
+          headGoalPitch[slot] = hgp;
         } else {
-          const accel = peaks[row + 3]!;
-          const ux = ex / d;
-          const uy = ey / d;
-          const along = headVelYaw[slot]! * ux + headVelPitch[slot]! * uy;
-          let s = along > 0 ? along : 0;
-          s += accel * dt;
-          const brake = Math.sqrt(2 * accel * d);
-          if (s > brake) s = brake;
-          if (s > peak) s = peak;
-          const len = s * dt;
-          if (len >= d) {
-            hy1 = hgy; hp1 = hgp;
-            vx = ex / dt; vy = ey / dt;
-          } else {
-            hy1 = hy0 + ux * len; hp1 = hp0 + uy * len;
-            vx = ux * s; vy = uy * s;
-          }
+          hgyBody = headGoalYaw[slot]!;
+          hgp = headGoalPitch[slot]!;
         }
-        if (hy1 < -headYawRange) hy1 = -headYawRange;
-        else if (hy1 > headYawRange) hy1 = headYawRange;
-        const up = headCap < headUp ? headCap : headUp;
-        const down = -headDown;
-        hp1 = hp1 < down ? down : hp1 > up ? up : hp1;
-        headYaw[slot] = hy1;
-        headPitch[slot] = hp1;
-        headVelYaw[slot] = vx;
-        headVelPitch[slot] = vy;
-      }
-      const dHY = hy1 - hy0;
-      const dHP = hp1 - hp0;
-
-      // Eyes (EyeController, inlined): straight to the target now, counter-rotating against this
-      // step's head and torso motion.
-      {
-        const pitchCapGp0 = hp0 + ep0;
-        const pitchCap = idle ? (pitchCapGp0 > 0 ? pitchCapGp0 : 0) : Infinity;
-        const gy0 = t1 - dT + (hy1 - dHY) + ey0;
-        const gp0 = hp1 - dHP + ep0;
-        const cy = dT + dHY;
-        const carried = Math.sqrt(cy * cy + dHP * dHP) / dt;
-        const eyePeak = peaks[row + 4]!;
-        const peak = eyePeak > carried ? eyePeak - carried : 0;
-        // 2-D AngularProfile step of the line of sight from (gy0, gp0) toward (dirYaw, dirPitch).
-        let ox = gy0;
-        let oy = gp0;
-        const ex = dirYaw - gy0;
-        const ey = dirPitch - gp0;
-        const d = Math.sqrt(ex * ex + ey * ey);
-        if (d <= 1e-12 || peak <= 0) {
-          if (d <= 1e-12) { ox = dirYaw; oy = dirPitch; }
-        } else {
-          const accel = peaks[row + 5]!;
-          const ux = ex / d;
-          const uy = ey / d;
-          const along = gazeVelYaw[slot]! * ux + gazeVelPitch[slot]! * uy;
-          let s = along > 0 ? along : 0;
-          s += accel * dt;
-          const brake = Math.sqrt(2 * accel * d);
-          if (s > brake) s = brake;
-          if (s > peak) s = peak;
-          const len = s * dt;
-          if (len >= d) {
-            ox = dirYaw; oy = dirPitch;
+        const headCap = idle ? (hp0 > 0 ? hp0 : 0) : headUp;
+        if (hgp > headCap) hgp = headCap;
+        let hgy = hgyBody - t1;
+        if (hgy > headYawRange) hgy = headYawRange;
+        else if (hgy < -headYawRange) hgy = -headYawRange;
+        let hy1 = hy0;
+        let hp1 = hp0;
+        {
+          // 2-D AngularProfile step from (hy0, hp0) toward (hgy, hgp).
+          const peak = peaks[row + 2]!;
+          const ex = hgy - hy0;
+          const ey = hgp - hp0;
+          const d = Math.sqrt(ex * ex + ey * ey);
+          let vx = 0;
+          let vy = 0;
+          if (d <= 1e-12 || peak <= 0) {
+            if (d <= 1e-12) { hy1 = hgy; hp1 = hgp; }
           } else {
-            ox = gy0 + ux * len; oy = gp0 + uy * len;
+            const accel = peaks[row + 3]!;
+            const ux = ex / d;
+            const uy = ey / d;
+            const along = headVelYaw[slot]! * ux + headVelPitch[slot]! * uy;
+            let s = along > 0 ? along : 0;
+            s += accel * dt;
+            const brake = Math.sqrt(2 * accel * d);
+            if (s > brake) s = brake;
+            if (s > peak) s = peak;
+            const len = s * dt;
+            if (len >= d) {
+              hy1 = hgy; hp1 = hgp;
+              vx = ex / dt; vy = ey / dt;
+            } else {
+              hy1 = hy0 + ux * len; hp1 = hp0 + uy * len;
+              vx = ux * s; vy = uy * s;
+            }
           }
+          if (hy1 < -headYawRange) hy1 = -headYawRange;
+          else if (hy1 > headYawRange) hy1 = headYawRange;
+          const up = headCap < headUp ? headCap : headUp;
+          const down = -headDown;
+          hp1 = hp1 < down ? down : hp1 > up ? up : hp1;
+          headYaw[slot] = hy1;
+          headPitch[slot] = hp1;
+          headVelYaw[slot] = vx;
+          headVelPitch[slot] = vy;
         }
-        const gp = oy < pitchCap ? oy : pitchCap;
-        const vy = ox - t1 - hy1;
-        const ey1 = vy < -eyeYawRange ? -eyeYawRange : vy > eyeYawRange ? eyeYawRange : vy;
-        const down = -eyeDown;
-        const vp = gp - hp1;
-        const ep1 = vp < down ? down : vp > eyeUp ? eyeUp : vp;
-        eyeYaw[slot] = ey1;
-        eyePitch[slot] = ep1;
-        // Actual line-of-sight velocity (after the range clamp), so the profile does not wind up.
-        gazeVelYaw[slot] = (t1 + hy1 + ey1 - gy0) / dt;
-        gazeVelPitch[slot] = (hp1 + ep1 - gp0) / dt;
+        const dHY = hy1 - hy0;
+        const dHP = hp1 - hp0;
+
+        // Eyes (EyeController, inlined): straight to the target now, counter-rotating against this
+        // step's head and torso motion.
+        {
+          const pitchCapGp0 = hp0 + ep0;
+          const pitchCap = idle ? (pitchCapGp0 > 0 ? pitchCapGp0 : 0) : Infinity;
+          const gy0 = t1 - dT + (hy1 - dHY) + ey0;
+          const gp0 = hp1 - dHP + ep0;
+          const cy = dT + dHY;
+          const carried = Math.sqrt(cy * cy + dHP * dHP) / dt;
+          const eyePeak = peaks[row + 4]!;
+          const peak = eyePeak > carried ? eyePeak - carried : 0;
+          // 2-D AngularProfile step of the line of sight from (gy0, gp0) toward (dirYaw, dirPitch).
+          let ox = gy0;
+          let oy = gp0;
+          const ex = dirYaw - gy0;
+          const ey = dirPitch - gp0;
+          const d = Math.sqrt(ex * ex + ey * ey);
+          if (d <= 1e-12 || peak <= 0) {
+            if (d <= 1e-12) { ox = dirYaw; oy = dirPitch; }
+          } else {
+            const accel = peaks[row + 5]!;
+            const ux = ex / d;
+            const uy = ey / d;
+            const along = gazeVelYaw[slot]! * ux + gazeVelPitch[slot]! * uy;
+            let s = along > 0 ? along : 0;
+            s += accel * dt;
+            const brake = Math.sqrt(2 * accel * d);
+            if (s > brake) s = brake;
+            if (s > peak) s = peak;
+            const len = s * dt;
+            if (len >= d) {
+              ox = dirYaw; oy = dirPitch;
+            } else {
+              ox = gy0 + ux * len; oy = gp0 + uy * len;
+            }
+          }
+          const gp = oy < pitchCap ? oy : pitchCap;
+          const vy = ox - t1 - hy1;
+          const ey1 = vy < -eyeYawRange ? -eyeYawRange : vy > eyeYawRange ? eyeYawRange : vy;
+          const down = -eyeDown;
+          const vp = gp - hp1;
+          const ep1 = vp < down ? down : vp > eyeUp ? eyeUp : vp;
+          eyeYaw[slot] = ey1;
+          eyePitch[slot] = ep1;
+          // Actual line-of-sight velocity (after the range clamp), so the profile does not wind up.
+          gazeVelYaw[slot] = (t1 + hy1 + ey1 - gy0) / dt;
+          gazeVelPitch[slot] = (hp1 + ep1 - gp0) / dt;
+        }
       }
 
-      // Blinks: before the wake time nothing is due and no blink is in progress, so the lid is
-      // open (as BlinkController.updateFromIo would set it).
+      // Blinks. Before the wake time nothing is due and no blink is in progress: the lid is open.
+      // Otherwise, while nothing is due, the lid follows the current blink (BlinkController.lidFromIo,
+      // inlined) or, the blink over, opens and the wake time is set; anything due goes through
+      // BlinkController.updateFromIo.
       if (time < blinkWakeAt[slot]!) lid[slot] = 0;
-      else this.blinkStep(world, slot, (f & SUBJECT) !== 0 || ambientEvents, events);
+      else {
+        const pb = pendingBlinkAt[slot]!;
+        const due = nextSpontaneousAt[slot]!;
+        if ((pb < 0 || time < pb) && time < due) {
+          const bs = blinkStart[slot]!;
+          const be = blinkEnd[slot]!;
+          if (time >= bs && time < be) {
+            const u = (time - bs) / (be - bs);
+            if (u < closeFraction) {
+              const from = blinkFrom[slot]!;
+              const v = u / closeFraction;
+              lid[slot] = from + (1 - from) * (v * v * (3 - 2 * v));
+            } else {
+              const v = (u - closeFraction) / (1 - closeFraction);
+              lid[slot] = 1 - v * v * (3 - 2 * v);
+            }
+          } else {
+            lid[slot] = 0;
+            if (time >= be) blinkWakeAt[slot] = pb >= 0 && pb < due ? pb : due;
+          }
+        } else this.blinkStep(world, slot, (f & SUBJECT) !== 0 || ambientEvents, events);
+      }
     }
   }
 

@@ -6,7 +6,7 @@ import { DEG, dcos, dsin } from '../../../src/sim/math/det-math';
 import { RngStreams, uniform, type Rng } from '../../../src/sim/random/rng-streams';
 import { RealisationSystem } from '../../../src/sim/realisation/realisation-system';
 import type { SceneDefinition } from '../../../src/sim/scene/scene-schema';
-import type { SimContext } from '../../../src/sim/sim-context';
+import type { SimContext, SimSystem } from '../../../src/sim/sim-context';
 import { BruteForceIndex } from '../../../src/sim/spatial/brute-force-index';
 import { Flag, GazeMode, World } from '../../../src/sim/world/world';
 
@@ -17,12 +17,13 @@ import { Flag, GazeMode, World } from '../../../src/sim/world/world';
 export class RealisationRig {
   readonly world = new World(64);
   readonly ctx: SimContext;
-  readonly system: RealisationSystem;
+  readonly system: SimSystem;
   readonly blinks: BlinkEvent[] = [];
   /** Scripted behaviours, ticked in each step after the clock advances and before the realisation (as in Simulation.step). */
   readonly behaviours: { tick(): void }[] = [];
 
-  constructor(seed: number, situation: 'waiting' | 'walking' = 'walking', patch: unknown = {}) {
+  /** `makeSystem` builds the system under test (default RealisationSystem). */
+  constructor(seed: number, situation: 'waiting' | 'walking' = 'walking', patch: unknown = {}, makeSystem: (ctx: SimContext) => SimSystem = (ctx) => new RealisationSystem(ctx)) {
     const config: SimConfig = configWith({ seed, ...(patch as object) });
     // Realisation reads only the scene's situation; the rest of a scene (layout, crowd) is not needed here.
     const scene = { name: 'test', label: 'Test', situation, defaultSubjects: 0 } as unknown as SceneDefinition;
@@ -31,7 +32,7 @@ export class RealisationRig {
       index: new BruteForceIndex(), time: 0, stepIndex: 0, dt: 1 / config.stepHz,
     };
     this.ctx.events.on((e) => { if (e.type === 'blink') this.blinks.push(e.blink); });
-    this.system = new RealisationSystem(this.ctx);
+    this.system = makeSystem(this.ctx);
   }
 
   /** Adds a standing person at (x, y) facing `yawDeg`; a subject unless told otherwise. */

@@ -19,7 +19,8 @@ const DES_YAW = 0, DES_PITCH = 1, D_TORSO = 2, D_HEAD_YAW = 3, D_HEAD_PITCH = 4,
  * counter-rotation the eyes' own displacement stays within `peak * dt`.
  *
  * Hot path: `stepFromIo` takes its doubles from the preallocated `io` array (no boxed numbers per
- * call); `step` is the same computation with plain arguments.
+ * call); `step` is the same computation with plain arguments. RealisationSystem inlines this
+ * step (same operations) in its per-person loop; the tests hold the two bit-identical.
  */
 export class EyeController {
   /**

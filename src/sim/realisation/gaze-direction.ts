@@ -26,6 +26,8 @@ const BEHIND = BEHIND_YAW;
  *   +180 and -180 degrees from step to step; the yaw may then exceed PI (out of reach anyway).
  *
  * Reused for every person: inputs and results in the preallocated `io` array, no allocation.
+ * RealisationSystem inlines this computation (same operations) in its per-person loop; this class
+ * is its readable definition, used by the reference loop in the tests.
  */
 export class GazeDirection {
   /** In: [0] current gaze yaw rel. body (rad). Out: [1] desired yaw rel. body, [2] desired pitch (rad). */

@@ -17,6 +17,8 @@ const GOAL_YAW = 4, GOAL_PITCH = 5, PEAK = 6, ACCEL = 7, DT = 8, CAP = 9, D_YAW 
  *
  * Hot path: `goalFromIo` and `stepFromIo` exchange doubles through the preallocated `io` array
  * (no boxed numbers per call); `goal` and `step` are the same computations with plain arguments.
+ * RealisationSystem calls `goalFromIo` on gaze shifts and inlines the per-step goal and step
+ * (same operations) in its loop; the tests hold the two bit-identical.
  */
 export class HeadController {
   /**

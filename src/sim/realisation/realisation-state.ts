@@ -34,7 +34,7 @@ export class RealisationState {
 
   /**
    * Gaze point relative to the person (metres) and body yaw (radians) at the last full update,
-   * to skip people whose intention and pose are unchanged and at rest (NaN: never).
+   * to skip people whose intention and pose are unchanged and at rest (UNSET_FAR: never).
    */
   lastRelX = new Float64Array(0);
   lastRelY = new Float64Array(0);

@@ -55,6 +55,16 @@ const SUBJECT = Flag.subject;
  * streams (one shared stream instead of one per person) and in not emitting blink events; a
  * person at rest whose gaze intention, relative gaze point and facing are unchanged (a walker
  * looking ahead) skips the kinematics entirely.
+ *
+ * Cost (issue 8): the per-person arithmetic of GazeDirection, TorsoController, HeadController,
+ * EyeController and BlinkController.lidFromIo is inlined in the one loop below, operation for
+ * operation (same doubles, same order), with configuration values and arrays read once per step;
+ * the controllers remain the readable definition and are still called for the rare work (a gaze
+ * shift, a blink that starts). Work whose result is known is skipped: the pitch arctangent when
+ * the gaze point is at or above the eyes (it is then 0 for every idle mode), both arctangents
+ * while the relative gaze point is the same to the bit, and the blink state until its wake time.
+ * tests/sim/realisation/realisation-reference.test.ts holds the loop bit-identical to the
+ * controller-by-controller version it replaced (tests/sim/realisation/reference-realisation.ts).
  */
 export class RealisationSystem implements SimSystem {
   private readonly state = new RealisationState();

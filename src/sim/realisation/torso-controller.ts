@@ -19,6 +19,8 @@ const GOAL = 4, PEAK = 5, ACCEL = 6, DT = 7, DELTA = 8;
  *
  * Hot path: `goalFromIo` and `stepFromIo` exchange doubles through the preallocated `io` array
  * (no boxed numbers per call); `goal` and `step` are the same computations with plain arguments.
+ * RealisationSystem calls `goalFromIo` on gaze shifts and inlines the per-step goal and step
+ * (same operations) in its loop; the tests hold the two bit-identical.
  */
 export class TorsoController {
   /**

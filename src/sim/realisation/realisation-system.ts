@@ -412,33 +412,35 @@ export class RealisationSystem implements SimSystem {
           const pitchCap = idle ? (pitchCapGp0 > 0 ? pitchCapGp0 : 0) : Infinity;
           const gy0 = t1 - dT + (hy1 - dHY) + ey0;
           const gp0 = hp1 - dHP + ep0;
-          const cy = dT + dHY;
-          const carried = Math.sqrt(cy * cy + dHP * dHP) / dt;
-          const eyePeak = peaks[row + 4]!;
-          const peak = eyePeak > carried ? eyePeak - carried : 0;
-          // 2-D AngularProfile step of the line of sight from (gy0, gp0) toward (dirYaw, dirPitch).
-          let ox = gy0;
-          let oy = gp0;
+          // 2-D AngularProfile step of the line of sight from (gy0, gp0) toward (dirYaw, dirPitch),
+          // with the speed budget left by this step's head and torso motion. The budget matters
+          // only when the goal is not within 1e-12 rad (else the line of sight lands on it).
+          let ox = dirYaw;
+          let oy = dirPitch;
           const ex = dirYaw - gy0;
           const ey = dirPitch - gp0;
           const d = Math.sqrt(ex * ex + ey * ey);
-          if (d <= 1e-12 || peak <= 0) {
-            if (d <= 1e-12) { ox = dirYaw; oy = dirPitch; }
-          } else {
-            const accel = peaks[row + 5]!;
-            const ux = ex / d;
-            const uy = ey / d;
-            const along = gazeVelYaw[slot]! * ux + gazeVelPitch[slot]! * uy;
-            let s = along > 0 ? along : 0;
-            s += accel * dt;
-            const brake = Math.sqrt(2 * accel * d);
-            if (s > brake) s = brake;
-            if (s > peak) s = peak;
-            const len = s * dt;
-            if (len >= d) {
-              ox = dirYaw; oy = dirPitch;
+          if (d > 1e-12) {
+            const cy = dT + dHY;
+            const carried = Math.sqrt(cy * cy + dHP * dHP) / dt;
+            const eyePeak = peaks[row + 4]!;
+            const peak = eyePeak > carried ? eyePeak - carried : 0;
+            if (peak <= 0) {
+              ox = gy0; oy = gp0;
             } else {
-              ox = gy0 + ux * len; oy = gp0 + uy * len;
+              const accel = peaks[row + 5]!;
+              const ux = ex / d;
+              const uy = ey / d;
+              const along = gazeVelYaw[slot]! * ux + gazeVelPitch[slot]! * uy;
+              let s = along > 0 ? along : 0;
+              s += accel * dt;
+              const brake = Math.sqrt(2 * accel * d);
+              if (s > brake) s = brake;
+              if (s > peak) s = peak;
+              const len = s * dt;
+              if (len < d) {
+                ox = gy0 + ux * len; oy = gp0 + uy * len;
+              }
             }
           }
           const gp = oy < pitchCap ? oy : pitchCap;

@@ -9,7 +9,8 @@ const TAU = TWO_PI;
 const MODE_RANDOM = GazeMode.random;
 
 /** Beyond this yaw from the body facing (150 degrees) a target counts as behind. */
-const BEHIND = 150 * DEG;
+export const BEHIND_YAW = 150 * DEG;
+const BEHIND = BEHIND_YAW;
 
 /**
  * The desired gaze direction of a person: the direction from its eyes (position at eye height
@@ -25,6 +26,8 @@ const BEHIND = 150 * DEG;
  *   +180 and -180 degrees from step to step; the yaw may then exceed PI (out of reach anyway).
  *
  * Reused for every person: inputs and results in the preallocated `io` array, no allocation.
+ * RealisationSystem inlines this computation (same operations) in its per-person loop; this class
+ * is its readable definition, used by the reference loop in the tests.
  */
 export class GazeDirection {
   /** In: [0] current gaze yaw rel. body (rad). Out: [1] desired yaw rel. body, [2] desired pitch (rad). */

@@ -5,14 +5,17 @@ import { RngStreams } from './random/rng-streams';
 import type { SceneDefinition } from './scene/scene-schema';
 import type { SimContext, SimSystem } from './sim-context';
 import type { NeighbourIndex } from './spatial/neighbour-index';
-import { UniformGrid } from './spatial/uniform-grid';
+import { LayeredGrid } from './spatial/layered-grid';
 import { World, WorldSnapshot } from './world/world';
 import { CrowdSystem } from './crowd/crowd-system';
 import { IdleGazeSystem } from './behaviour/idle-gaze-system';
 import { RealisationSystem } from './realisation/realisation-system';
 
 export interface SimulationOptions {
-  /** Neighbour index to use; defaults to the uniform grid (BruteForceIndex is the reference it equals). */
+  /**
+   * Neighbour index to use; defaults to the layered grid (statics indexed once, moving entities in a
+   * uniform grid rebuilt each step; BruteForceIndex is the reference every index equals).
+   */
   index?: NeighbourIndex;
   /**
    * Make each step all-or-nothing for the world: the world is saved before each step and put back
@@ -59,7 +62,7 @@ export class Simulation {
       scene,
       rng: new RngStreams(cfg.seed),
       events: new EventBus(),
-      index: options.index ?? new UniformGrid(),
+      index: options.index ?? new LayeredGrid(),
       time: 0,
       stepIndex: 0,
       dt: 1 / cfg.stepHz,

@@ -1,6 +1,6 @@
 import type { NeighbourBuffer } from '../spatial/neighbour-index';
 import { Zone, sensedSocially, zoneOf, type SocialPerceptionParams } from '../perception/social-perception';
-import { viewClassOf, type VisualFieldParams } from '../perception/visual-field';
+import { View, viewClassOf, type VisualFieldParams } from '../perception/visual-field';
 import { dcos, dsin } from '../math/det-math';
 import type { World } from '../world/world';
 import { attentionArea } from './attention-areas';
@@ -10,8 +10,16 @@ const zoneOfL = zoneOf;
 const sensedL = sensedSocially;
 const viewOfL = viewClassOf;
 const areaOfL = attentionArea;
-const ZONE_INTIMATE = Zone.intimate;
 const ZONE_NONE = Zone.none;
+// Local copies of the zone and view codes (tsx, used by the CLI, turns cross-module reads into getters).
+const ZONE_INTIMATE = Zone.intimate;
+const ZONE_PERSONAL = Zone.personal;
+const ZONE_SOCIAL = Zone.social;
+const ZONE_PUBLIC = Zone.public;
+const ZONE_EXTRA = Zone.extra;
+const VIEW_NONE = View.none;
+const VIEW_CENTRAL = View.central;
+const VIEW_PERIPHERAL = View.peripheral;
 
 /**
  * Everything one subject perceives at one behaviour tick, in ascending slot order, as reusable
@@ -83,6 +91,20 @@ export class PerceivedSet {
     this.capacity = cap;
   }
 
+  /** Makes room for at least `n` entries (keeps the current ones). */
+  ensureCapacity(n: number): void {
+    if (n > this.capacity) this.grow(n);
+  }
+
+  /** Clears the decision fields (potential, approaching, type, eligible, weight) of entries [from, to). */
+  resetDecision(from: number, to: number): void {
+    this.potential.fill(0, from, to);
+    this.approaching.fill(0, from, to);
+    this.type.fill(0, from, to);
+    this.eligible.fill(0, from, to);
+    this.weight.fill(0, from, to);
+  }
+
   clear(): void {
     this.count = 0;
     this.potentialCount = 0;
@@ -131,8 +153,116 @@ export interface PerceptionParams {
  * the neighbour slots in `neighbours` (ascending, the subject itself excluded by the query).
  * The subject's own carried objects (World.owner === subject) are always in its intimate zone
  * and sensed. Reads only the world; no random draw.
+ *
+ * This is the gaze system's hot loop (about a hundred neighbours per query), so the tests of
+ * zoneOf, sensedSocially, viewClassOf and attentionArea are written out here over local copies
+ * of the arrays and parameters, with the same floating-point expressions, and the entries are
+ * written straight into `out` (a call per entity boxes its numbers). {@link perceiveReference}
+ * is the plain composition of those functions; tests hold the two equal.
  */
 export function perceive(world: World, subject: number, neighbours: NeighbourBuffer, p: PerceptionParams, out: PerceivedSet): void {
+  out.clear();
+  out.ensureCapacity(neighbours.count);
+  const posX = world.posX;
+  const posY = world.posY;
+  const velX = world.velX;
+  const velY = world.velY;
+  const owner = world.owner;
+  const uidOf = world.uid;
+  const kindOf = world.kind;
+  const sx = posX[subject]!;
+  const sy = posY[subject]!;
+  const svx = velX[subject]!;
+  const svy = velY[subject]!;
+  const body = world.bodyYaw[subject]!;
+  const fx = dcos(body);
+  const fy = dsin(body);
+  const head = world.headWorldYaw(subject);
+  const hx = dcos(head);
+  const hy = dsin(head);
+  const sp = p.social;
+  const intimateM = sp.intimateM;
+  const personalM = sp.personalM;
+  const socialM = sp.socialM;
+  const publicM = sp.publicM;
+  const rangeM = sp.rangeM;
+  const socialBlindCos = sp.socialBlindCos;
+  const publicBlindCos = sp.publicBlindCos;
+  const socialAll = sp.socialBlindAll;
+  const publicAll = sp.publicBlindAll;
+  const vp = p.visual;
+  const viewRangeM = vp.rangeM;
+  const centralAll = vp.centralAll;
+  const peripheralAll = vp.peripheralAll;
+  const centralCos = vp.centralCos;
+  const peripheralCos = vp.peripheralCos;
+  const oSlot = out.slot;
+  const oUid = out.uid;
+  const oKind = out.kind;
+  const oZone = out.zone;
+  const oArea = out.area;
+  const oView = out.view;
+  const oDist = out.distM;
+  const oDx = out.dx;
+  const oDy = out.dy;
+  const oClosing = out.closingMps;
+  const ids = neighbours.ids;
+  const count = neighbours.count;
+  let n = 0;
+  for (let k = 0; k < count; k++) {
+    const e = ids[k]!;
+    if (e === subject) continue;
+    const dx = posX[e]! - sx;
+    const dy = posY[e]! - sy;
+    const distM = Math.sqrt(dx * dx + dy * dy);
+    const own = owner[e] === subject;
+    // zoneOf (cheapest first: beyond the range nothing is perceived).
+    let zone: number;
+    if (own || distM < intimateM) zone = ZONE_INTIMATE;
+    else if (distM < personalM) zone = ZONE_PERSONAL;
+    else if (distM < socialM) zone = ZONE_SOCIAL;
+    else if (distM < publicM) zone = ZONE_PUBLIC;
+    else if (distM <= rangeM) zone = ZONE_EXTRA;
+    else continue;
+    // viewClassOf: central, else peripheral, else none; nothing beyond the view range.
+    let view: number = VIEW_NONE;
+    if (!(distM > viewRangeM)) {
+      const along = dx * hx + dy * hy;
+      if (centralAll || along >= centralCos * distM) view = VIEW_CENTRAL;
+      else if (peripheralAll || along >= peripheralCos * distM) view = VIEW_PERIPHERAL;
+    }
+    // sensedSocially: all around up to personal; social and public outside their blind cones
+    // (inBlindCone: -(d . f) > cos(half) |d|); never in the extra zone. Then attentionArea.
+    let area: number;
+    if (own || zone <= ZONE_PERSONAL
+      || (zone === ZONE_SOCIAL && !socialAll && !(-(dx * fx + dy * fy) > socialBlindCos * distM))
+      || (zone === ZONE_PUBLIC && !publicAll && !(-(dx * fx + dy * fy) > publicBlindCos * distM))) {
+      area = view === VIEW_NONE ? 3 : view;
+    } else if (view === VIEW_NONE) continue;
+    else area = 3;
+    // Closing speed: minus the rate of change of distance, from the relative velocity.
+    const closing = distM > 0 ? -(dx * (velX[e]! - svx) + dy * (velY[e]! - svy)) / distM : 0;
+    oSlot[n] = e;
+    oUid[n] = uidOf[e]!;
+    oKind[n] = kindOf[e]!;
+    oZone[n] = zone;
+    oArea[n] = area;
+    oView[n] = view;
+    oDist[n] = distM;
+    oDx[n] = dx;
+    oDy[n] = dy;
+    oClosing[n] = closing;
+    n++;
+  }
+  out.count = n;
+  out.resetDecision(0, n);
+}
+
+/**
+ * The reference of {@link perceive}: the same result from the per-entity functions zoneOf,
+ * sensedSocially, viewClassOf and attentionArea, one entity at a time.
+ */
+export function perceiveReference(world: World, subject: number, neighbours: NeighbourBuffer, p: PerceptionParams, out: PerceivedSet): void {
   out.clear();
   const sx = world.posX[subject]!;
   const sy = world.posY[subject]!;

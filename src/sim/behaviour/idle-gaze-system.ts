@@ -339,11 +339,22 @@ export class IdleGazeSystem implements SimSystem {
     perceive(w, s, buf, this.perception, set);
     selectPotentialTargets(set, this.perception.approachSpeedMps);
     const g = w.gender[s]!;
+    const table = this.table;
+    const memory = this.memory;
+    const gender = w.gender;
+    const owner = w.owner;
+    const exempt = this.ownObjectsExempt;
+    // Nothing remembered now: no memory lookups at all.
+    const anyRemembered = memory.anyLive(s, ctx.time);
+    const slot = set.slot;
+    const potential = set.potential;
     for (let i = 0; i < set.count; i++) {
-      const e = set.slot[i]!;
-      set.type[i] = this.table.typeOf(set.zone[i]!, set.kind[i]!, w.gender[e]!, g);
-      const remembered = !(this.ownObjectsExempt && w.owner[e] === s) && this.memory.has(s, set.uid[i]!, ctx.time);
-      set.eligible[i] = set.potential[i] === 1 && !remembered ? 1 : 0;
+      const e = slot[i]!;
+      set.type[i] = table.typeOf(set.zone[i]!, set.kind[i]!, gender[e]!, g);
+      // Only potential targets can be eligible, so only they are looked up in memory.
+      if (potential[i] !== 1) continue;
+      const remembered = anyRemembered && !(exempt && owner[e] === s) && memory.has(s, set.uid[i]!, ctx.time);
+      set.eligible[i] = remembered ? 0 : 1;
     }
   }
 

@@ -25,6 +25,15 @@ export function emptyChoice(): ChoiceResult {
 }
 
 const typeCounts = new Float64Array(32);
+/**
+ * Memo of the sharpened weight per (type, kind) within one choiceWeights call: entries of one type
+ * and kind share their weight, so dpow (a log and an exp) runs once per pair, not per entry.
+ * Valid where memoStamp equals the call's stamp.
+ */
+const MEMO_KINDS = 32;
+const memoWeight = new Float64Array(32 * MEMO_KINDS);
+const memoStamp = new Int32Array(32 * MEMO_KINDS);
+let stamp = 0;
 
 /**
  * Fills `set.weight` with the choice weight of every eligible entry (`set.eligible[i] === 1`,
@@ -37,18 +46,37 @@ const typeCounts = new Float64Array(32);
 export function choiceWeights(set: PerceivedSet, table: DecisionTable, profile: ChoiceProfile): number {
   const nt = table.size;
   for (let t = 0; t < nt; t++) typeCounts[t] = 0;
-  for (let i = 0; i < set.count; i++) if (set.eligible[i] === 1) typeCounts[set.type[i]!]!++;
+  const eligible = set.eligible;
+  const type = set.type;
+  const kind = set.kind;
+  const weight = set.weight;
+  const n = set.count;
+  for (let i = 0; i < n; i++) if (eligible[i] === 1) typeCounts[type[i]!]!++;
+  // A new stamp invalidates the memo (wraps after 2^31 calls: clear it then).
+  if (++stamp === 0x7fffffff) {
+    memoStamp.fill(0);
+    stamp = 1;
+  }
+  const st = stamp;
   let total = 0;
   const sharp = profile.choiceSharpness;
-  for (let i = 0; i < set.count; i++) {
+  for (let i = 0; i < n; i++) {
     let w = 0;
-    if (set.eligible[i] === 1) {
-      const t = set.type[i]!;
-      const k = set.kind[i]!;
-      w = (table.choice[t]! * profile.preference[k]! * (k === PERSON ? profile.personChoiceScale : 1)) / typeCounts[t]!;
-      w = w > 0 ? dpowL(w, sharp) : 0;
+    if (eligible[i] === 1) {
+      const t = type[i]!;
+      const k = kind[i]!;
+      const m = t * MEMO_KINDS + k;
+      if (k < MEMO_KINDS && memoStamp[m] === st) w = memoWeight[m]!;
+      else {
+        w = (table.choice[t]! * profile.preference[k]! * (k === PERSON ? profile.personChoiceScale : 1)) / typeCounts[t]!;
+        w = w > 0 ? dpowL(w, sharp) : 0;
+        if (k < MEMO_KINDS) {
+          memoWeight[m] = w;
+          memoStamp[m] = st;
+        }
+      }
     }
-    set.weight[i] = w;
+    weight[i] = w;
     total += w;
   }
   return total;

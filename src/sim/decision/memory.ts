@@ -55,6 +55,14 @@ export class GazeMemory {
     this.head[slot] = (h + 1) % this.capacity;
   }
 
+  /** True if `slot` remembers anything at time `nowS` (a cheap test before many `has` calls). */
+  anyLive(slot: number, nowS: number): boolean {
+    if (slot >= this.slots) return false;
+    const b = slot * this.capacity;
+    for (let i = 0; i < this.capacity; i++) if (this.uids[b + i] !== 0 && this.until[b + i]! > nowS) return true;
+    return false;
+  }
+
   /** True if `uid` is remembered by `slot` at time `nowS`. */
   has(slot: number, uid: number, nowS: number): boolean {
     if (slot >= this.slots) return false;

@@ -20,17 +20,26 @@ function insertionSort(ids: Int32Array, lo: number, hi: number): void {
  * hold at least `count` entries). Used to give grid queries the reference's ascending order.
  */
 export function sortSlotsAscending(ids: Int32Array, count: number, scratch: Int32Array): void {
-  if (count <= INSERTION_RUN) {
-    insertionSort(ids, 0, count);
+  sortSlotRange(ids, 0, count, scratch);
+}
+
+/**
+ * Sorts `ids[from, to)` ascending, in place, allocating nothing (see sortSlotsAscending);
+ * `scratch` must hold at least `to` entries (the same indices are used). Entries outside the
+ * range are untouched.
+ */
+export function sortSlotRange(ids: Int32Array, from: number, to: number, scratch: Int32Array): void {
+  if (to - from <= INSERTION_RUN) {
+    insertionSort(ids, from, to);
     return;
   }
-  for (let lo = 0; lo < count; lo += INSERTION_RUN) insertionSort(ids, lo, Math.min(lo + INSERTION_RUN, count));
+  for (let lo = from; lo < to; lo += INSERTION_RUN) insertionSort(ids, lo, Math.min(lo + INSERTION_RUN, to));
   let src = ids;
   let dst = scratch;
-  for (let width = INSERTION_RUN; width < count; width *= 2) {
-    for (let lo = 0; lo < count; lo += 2 * width) {
-      const mid = Math.min(lo + width, count);
-      const hi = Math.min(lo + 2 * width, count);
+  for (let width = INSERTION_RUN; width < to - from; width *= 2) {
+    for (let lo = from; lo < to; lo += 2 * width) {
+      const mid = Math.min(lo + width, to);
+      const hi = Math.min(lo + 2 * width, to);
       let a = lo;
       let b = mid;
       let o = lo;
@@ -47,5 +56,5 @@ export function sortSlotsAscending(ids: Int32Array, count: number, scratch: Int3
     src = dst;
     dst = t;
   }
-  if (src !== ids) for (let i = 0; i < count; i++) ids[i] = src[i]!;
+  if (src !== ids) for (let i = from; i < to; i++) ids[i] = src[i]!;
 }

@@ -1,6 +1,6 @@
 import { Flag, type World } from '../world/world';
 import type { NeighbourBuffer, NeighbourIndex } from './neighbour-index';
-import { sortSlotsAscending } from './sort-slots';
+import { sortSlotRange } from './sort-slots';
 
 /** Options of a {@link UniformGrid}. */
 export interface UniformGridOptions {
@@ -111,10 +111,21 @@ export class UniformGrid implements NeighbourIndex {
   }
 
   rebuild(world: World): void {
-    const n = world.count;
+    this.rebuildRange(world, 0, world.count);
+  }
+
+  /**
+   * Rebuilds the index from the slots [from, to) only (clamped to [0, world.count)): the others are
+   * not indexed. Used by LayeredGrid to index the moving entities apart from the static ones.
+   */
+  rebuildRange(world: World, from: number, to: number): void {
+    const n = Math.min(to, world.count);
+    const lo = Math.max(0, Math.min(from, n));
     const { flags, posX, posY } = world;
     if (this.slotCell.length < world.capacity) this.slotCell = new Int32Array(world.capacity);
     const slotCell = this.slotCell;
+    slotCell.fill(-1, 0, lo);
+    slotCell.fill(-1, n, world.count);
 
     // Pass 1: which slots are indexed, and the box around the finite ones.
     let minX = Infinity;
@@ -123,7 +134,7 @@ export class UniformGrid implements NeighbourIndex {
     let maxY = -Infinity;
     let finite = 0;
     this.oddCount = 0;
-    for (let i = 0; i < n; i++) {
+    for (let i = lo; i < n; i++) {
       const f = flags[i]!;
       slotCell[i] = -1;
       if ((f & SKIP_MASK) !== ACTIVE) continue;
@@ -195,7 +206,7 @@ export class UniformGrid implements NeighbourIndex {
     const inv = this.invCellM;
     const lastCol = cols - 1;
     const lastRow = rows - 1;
-    for (let i = 0; i < n; i++) {
+    for (let i = lo; i < n; i++) {
       const f = flags[i]!;
       if ((f & SKIP_MASK) !== ACTIVE) continue;
       const x = posX[i]!;
@@ -226,7 +237,7 @@ export class UniformGrid implements NeighbourIndex {
     const items = this.cellItems;
     const ix = this.itemX;
     const iy = this.itemY;
-    for (let i = 0; i < n; i++) {
+    for (let i = lo; i < n; i++) {
       const c = slotCell[i]!;
       if (c < 0) continue;
       const k = cellStart[c]! + cellCount[c]!++;
@@ -238,6 +249,15 @@ export class UniformGrid implements NeighbourIndex {
 
   query(world: World, x: number, y: number, radiusM: number, self: number, out: NeighbourBuffer): void {
     out.clear();
+    this.queryAppend(world, x, y, radiusM, self, out);
+  }
+
+  /**
+   * Like `query`, but appends to `out` (keeping its first `out.count` entries) and sorts only the
+   * appended part: the appended slots are ascending among themselves, not merged with the kept ones.
+   */
+  queryAppend(world: World, x: number, y: number, radiusM: number, self: number, out: NeighbourBuffer): void {
+    const first = out.count;
     const r2 = radiusM * radiusM;
     const flags = world.flags;
     if (this.itemCount > 0 && r2 >= 0) {
@@ -266,7 +286,7 @@ export class UniformGrid implements NeighbourIndex {
         const ix = this.itemX;
         const iy = this.itemY;
         let ids = out.ids;
-        let count = 0;
+        let count = first;
         for (let row = r0; row <= r1; row++) {
           // A row of neighbouring cells is one contiguous run of items.
           const base = row * cols;
@@ -283,8 +303,8 @@ export class UniformGrid implements NeighbourIndex {
           }
         }
         // Then drop self and the entities removed or made unperceivable since the rebuild.
-        let kept = 0;
-        for (let q = 0; q < count; q++) {
+        let kept = first;
+        for (let q = first; q < count; q++) {
           const sl = ids[q]!;
           if (sl !== self && (flags[sl]! & SKIP_MASK) === ACTIVE) ids[kept++] = sl;
         }
@@ -303,9 +323,9 @@ export class UniformGrid implements NeighbourIndex {
         if (dx * dx + dy * dy <= r2) out.push(s);
       }
     }
-    if (out.count > 1) {
+    if (out.count - first > 1) {
       if (this.scratch.length < out.count) this.scratch = new Int32Array(Math.max(out.count, this.scratch.length * 2));
-      sortSlotsAscending(out.ids, out.count, this.scratch);
+      sortSlotRange(out.ids, first, out.count, this.scratch);
     }
   }
 

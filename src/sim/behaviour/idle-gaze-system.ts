@@ -14,7 +14,7 @@ import { dcos, DEG, datan2, dsin } from '../math/det-math';
 import { uniform, type Rng } from '../random/rng-streams';
 import type { SimContext, SimSystem } from '../sim-context';
 import { NeighbourBuffer } from '../spatial/neighbour-index';
-import { ENTITY_KINDS, Gender } from '../world/entity-kind';
+import { ENTITY_KINDS, Gender, Kind } from '../world/entity-kind';
 import { Flag, GAZE_MODE_NAMES, GazeMode, type World } from '../world/world';
 import { DecisionLog } from './decision-log';
 import type { GazeInspection } from './gaze-inspection';
@@ -23,6 +23,7 @@ import type { GazeInspection } from './gaze-inspection';
 // (which tsx, used by the CLI, compiles to getters).
 const FL = { ...Flag };
 const GM = { ...GazeMode };
+const PERSON = Kind.person;
 
 /** Agent roles: a subject (events, exposure) or an ambient person (config.crowd.ambientGaze 'model': no events). */
 const Role = { none: 0, subject: 1, ambient: 2 } as const;
@@ -114,6 +115,8 @@ export class IdleGazeSystem implements SimSystem {
   private readonly neighbours = new NeighbourBuffer(256);
   private readonly set = new PerceivedSet(64);
   private readonly choice = emptyChoice();
+  /** Scratch for the uids an agent remembers (GazeMemory.liveUids), grown with the memory capacity. */
+  private liveUids = new Int32Array(16);
   private readonly skewed = new SkewedRng();
 
   constructor(ctx: SimContext) {
@@ -158,6 +161,7 @@ export class IdleGazeSystem implements SimSystem {
     this.intervalS = 1 / sit.updateHz;
     this.profiles = choiceProfiles(cfg.profiles);
     if (cfg.memory.capacity !== this.memory.capacity) this.memory = new GazeMemory(cfg.memory.capacity);
+    if (this.liveUids.length < cfg.memory.capacity) this.liveUids = new Int32Array(cfg.memory.capacity);
     this.memorySpanS = cfg.memory.spanS;
     this.ownObjectsExempt = cfg.memory.ownObjectsExempt;
     this.watch = cfg.watchfulness;
@@ -337,24 +341,46 @@ export class IdleGazeSystem implements SimSystem {
     const w = ctx.world;
     ctx.index.query(w, w.posX[s]!, w.posY[s]!, this.perception.social.rangeM, s, buf);
     perceive(w, s, buf, this.perception, set);
+    this.classify(ctx, s, set);
+  }
+
+  /**
+   * The potential targets of the perceived set, the decision-table type of every entry, and which
+   * potential targets are eligible (not remembered, own objects exempt if so configured).
+   */
+  private classify(ctx: SimContext, s: number, set: PerceivedSet): void {
+    const w = ctx.world;
     selectPotentialTargets(set, this.perception.approachSpeedMps);
     const g = w.gender[s]!;
     const table = this.table;
-    const memory = this.memory;
+    const waiting = table.waiting;
+    const kindType = table.walkingTypeOfKind;
     const gender = w.gender;
     const owner = w.owner;
     const exempt = this.ownObjectsExempt;
-    // Nothing remembered now: no memory lookups at all.
-    const anyRemembered = memory.anyLive(s, ctx.time);
+    // The uids remembered now (a few): each potential target is compared with them only.
+    const live = this.liveUids;
+    const nLive = this.memory.liveUids(s, ctx.time, live);
     const slot = set.slot;
+    const kind = set.kind;
+    const zone = set.zone;
+    const uid = set.uid;
+    const type = set.type;
     const potential = set.potential;
+    const eligible = set.eligible;
     for (let i = 0; i < set.count; i++) {
       const e = slot[i]!;
-      set.type[i] = table.typeOf(set.zone[i]!, set.kind[i]!, gender[e]!, g);
+      const k = kind[i]!;
+      // DecisionTable.typeOf, written out: waiting zone x person; walking by kind, people by gender.
+      type[i] = waiting ? zone[i]! * 2 + (k === PERSON ? 1 : 0) : k === PERSON ? (gender[e] === g ? 0 : 1) : kindType[k]!;
       // Only potential targets can be eligible, so only they are looked up in memory.
       if (potential[i] !== 1) continue;
-      const remembered = anyRemembered && !(exempt && owner[e] === s) && memory.has(s, set.uid[i]!, ctx.time);
-      set.eligible[i] = remembered ? 0 : 1;
+      let remembered = false;
+      if (nLive > 0 && !(exempt && owner[e] === s)) {
+        const u = uid[i]!;
+        for (let j = 0; j < nLive; j++) if (live[j] === u) remembered = true;
+      }
+      eligible[i] = remembered ? 0 : 1;
     }
   }
 

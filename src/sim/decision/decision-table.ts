@@ -1,5 +1,5 @@
 import { ZONE_NAMES, type SimConfig } from '../config/config-schema';
-import { Kind, WALKING_CATEGORIES, walkingCategoryOf } from '../world/entity-kind';
+import { KIND_COUNT, Kind, WALKING_CATEGORIES, walkingCategoryOf } from '../world/entity-kind';
 import type { Situation } from '../events/gaze-event';
 
 // Local bindings for the per-entity classification (tsx, used by the CLI, turns cross-module reads into getters).
@@ -23,11 +23,19 @@ export class DecisionTable {
   readonly minS: Float64Array;
   readonly maxS: Float64Array;
   readonly avgS: Float64Array;
-  private readonly waiting: boolean;
+  /** True for the waiting table (types by zone x person), false for walking (five categories). */
+  readonly waiting: boolean;
+  /**
+   * Walking type of each non-person kind (walkingCategoryOf), for callers that classify many
+   * entities in a loop; people are sameGender (0) or oppositeGender (1) by the subject's gender.
+   */
+  readonly walkingTypeOfKind: Uint8Array;
 
   constructor(readonly situation: Situation, cfg: SimConfig) {
     this.waiting = situation === 'waiting';
     this.names = this.waiting ? WAITING_TYPE_NAMES : WALKING_CATEGORIES;
+    this.walkingTypeOfKind = new Uint8Array(KIND_COUNT);
+    for (let k = 0; k < KIND_COUNT; k++) this.walkingTypeOfKind[k] = walkingCategoryOf(k, 0, 0);
     const n = this.names.length;
     this.choice = new Float64Array(n);
     this.look = new Float64Array(n);

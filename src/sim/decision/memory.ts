@@ -55,12 +55,20 @@ export class GazeMemory {
     this.head[slot] = (h + 1) % this.capacity;
   }
 
-  /** True if `slot` remembers anything at time `nowS` (a cheap test before many `has` calls). */
-  anyLive(slot: number, nowS: number): boolean {
-    if (slot >= this.slots) return false;
+  /**
+   * Writes the uids `slot` remembers at time `nowS` into `out` (which must hold `capacity`
+   * entries) and returns how many: `has(slot, uid, nowS)` is true exactly for these uids, so a
+   * caller testing many uids compares against this short list instead.
+   */
+  liveUids(slot: number, nowS: number, out: Int32Array): number {
+    if (slot >= this.slots) return 0;
     const b = slot * this.capacity;
-    for (let i = 0; i < this.capacity; i++) if (this.uids[b + i] !== 0 && this.until[b + i]! > nowS) return true;
-    return false;
+    let n = 0;
+    for (let i = 0; i < this.capacity; i++) {
+      const u = this.uids[b + i]!;
+      if (u !== 0 && this.until[b + i]! > nowS) out[n++] = u;
+    }
+    return n;
   }
 
   /** True if `uid` is remembered by `slot` at time `nowS`. */

@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { PerceivedSet, perceive, selectPotentialTargets, type PerceptionParams } from '../../../src/sim/attention/potential-targets';
+import { PerceivedSet, perceive, perceiveReference, selectPotentialTargets, type PerceptionParams } from '../../../src/sim/attention/potential-targets';
+import { RngStreams } from '../../../src/sim/random/rng-streams';
 import { configWith } from '../../../src/sim/config/defaults';
 import { socialPerceptionParams, Zone } from '../../../src/sim/perception/social-perception';
 import { visualFieldParams } from '../../../src/sim/perception/visual-field';
@@ -88,5 +89,45 @@ describe('potential targets: gathered by area priority, then approaching entitie
     const { set } = collect(w, s);
     expect(set.count).toBe(2);
     expect(set.zone[1]).toBe(Zone.social);
+  });
+});
+
+describe('perceive (written out for speed) equals perceiveReference (the per-entity functions composed)', () => {
+  it('on random crowds with own objects, every zone and view, moving entities, for several parameter sets', () => {
+    const rng = new RngStreams(77).stream('perceive');
+    const params: PerceptionParams[] = [
+      p,
+      // Blind cones covering everything, views covering everything, a short view range.
+      { social: socialPerceptionParams({ ...cfg.perception, blindCones: { socialDeg: 360, publicDeg: 360 } }), visual: visualFieldParams({ centralDeg: 360, peripheralDeg: 360, rangeM: 6 }), approachSpeedMps: 0.3 },
+      { social: socialPerceptionParams({ ...cfg.perception, blindCones: { socialDeg: 0, publicDeg: 200 } }), visual: visualFieldParams({ centralDeg: 10, peripheralDeg: 120, rangeM: 40 }), approachSpeedMps: 0.3 },
+    ];
+    const fields = ['slot', 'uid', 'kind', 'zone', 'area', 'view', 'distM', 'dx', 'dy', 'closingMps', 'potential', 'approaching', 'type', 'eligible', 'weight'] as const;
+    let compared = 0;
+    for (const pp of params) {
+      const w = new World(16);
+      for (let i = 0; i < 400; i++) {
+        const x = (rng.next() - 0.5) * 60;
+        const y = (rng.next() - 0.5) * 60;
+        if (rng.next() < 0.5) addPerson(w, x, y, { yaw: rng.next() * 7, vx: rng.next() - 0.5, vy: rng.next() - 0.5, subject: rng.next() < 0.3 });
+        else addObject(w, rng.next() < 0.5 ? 'lamp' : 'shop', x, y);
+      }
+      // Carried objects, some far from their owner (only ever in the owner's intimate zone).
+      for (let i = 0; i < 40; i++) addObject(w, 'phone', (rng.next() - 0.5) * 60, (rng.next() - 0.5) * 60, { owner: Math.floor(rng.next() * 400) });
+      for (let s = 0; s < 400; s += 3) {
+        w.headYaw[s] = (rng.next() - 0.5) * 2;
+        const buf = new NeighbourBuffer(8);
+        new BruteForceIndex().query(w, w.posX[s]!, w.posY[s]!, pp.social.rangeM + (s % 2) * 20, s, buf);
+        // Own objects beyond the query range too: the subject's phone may be anywhere.
+        for (let e = 400; e < w.count; e++) if (w.owner[e] === s) buf.push(e);
+        const a = new PerceivedSet(2);
+        const b = new PerceivedSet(2);
+        perceive(w, s, buf, pp, a);
+        perceiveReference(w, s, buf, pp, b);
+        expect(a.count).toBe(b.count);
+        for (const f of fields) expect(Array.from(a[f].subarray(0, a.count))).toEqual(Array.from(b[f].subarray(0, b.count)));
+        compared += a.count;
+      }
+    }
+    expect(compared).toBeGreaterThan(5000);
   });
 });

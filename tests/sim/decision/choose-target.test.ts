@@ -1,6 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { PerceivedSet } from '../../../src/sim/attention/potential-targets';
-import { chooseTarget, emptyChoice, lookProbability } from '../../../src/sim/decision/choose-target';
+import { chooseTarget, choiceWeights, emptyChoice, lookProbability } from '../../../src/sim/decision/choose-target';
+import { dpow } from '../../../src/sim/decision/det-pow';
 import { DecisionTable } from '../../../src/sim/decision/decision-table';
 import { neutralProfile } from '../../../src/sim/decision/profile';
 import { configWith } from '../../../src/sim/config/defaults';
@@ -150,5 +151,33 @@ describe('decision step: choice by Choice Probability, then Look Probability (pa
     expect(Math.abs(plain - 0.26 / 0.43)).toBeLessThan(4 * Math.sqrt(0.6 * 0.4 / n));
     expect(share(2)).toBeGreaterThan(plain + 0.1);
     expect(share(0.5)).toBeLessThan(plain - 0.05);
+  });
+
+  it('choiceWeights (memoised per type and kind within a call) equals the formula entry by entry', () => {
+    // Several entries per (type, kind), kinds mixed within the "other" type, some not eligible.
+    const set = walkingSet([3, 2, 4, 2, 5]);
+    set.kind[set.count - 1] = Kind.bench;
+    set.kind[set.count - 2] = Kind.sign;
+    set.eligible[1] = 0;
+    set.eligible[7] = 0;
+    const prof = { ...neutralProfile(), choiceSharpness: 0.7, personChoiceScale: 1.3 };
+    prof.preference = Float64Array.from(prof.preference, (_, k) => 0.5 + k * 0.1);
+    const total = choiceWeights(set, table, prof);
+    const counts = new Map<number, number>();
+    for (let i = 0; i < set.count; i++) if (set.eligible[i] === 1) counts.set(set.type[i]!, (counts.get(set.type[i]!) ?? 0) + 1);
+    let sum = 0;
+    for (let i = 0; i < set.count; i++) {
+      const t = set.type[i]!;
+      const k = set.kind[i]!;
+      const raw = (table.choice[t]! * prof.preference[k]! * (k === Kind.person ? prof.personChoiceScale : 1)) / (counts.get(t) ?? 1);
+      const want = set.eligible[i] === 1 && raw > 0 ? dpow(raw, prof.choiceSharpness) : 0;
+      expect(set.weight[i]).toBe(want);
+      sum += want;
+    }
+    expect(total).toBe(sum);
+    // A second call with another profile is not served from the first call's memo.
+    choiceWeights(set, table, { ...prof, choiceSharpness: 2 });
+    // Type 0 has three entries, one not eligible: divided by 2.
+    expect(set.weight[0]).toBe(dpow((table.choice[0]! * prof.preference[Kind.person]! * 1.3) / 2, 2));
   });
 });

@@ -25,6 +25,21 @@ describe('memory of recent targets', () => {
     m.clear(0);
     expect(m.entries(0, 0)).toEqual([]);
   });
+  it('liveUids lists exactly the uids `has` accepts at that time', () => {
+    const m = new GazeMemory(4);
+    m.ensure(3);
+    m.remember(1, 5, 10);
+    m.remember(1, 6, 20);
+    m.remember(1, 7, 5);
+    m.remember(2, 9, 100);
+    const out = new Int32Array(4);
+    for (const now of [0, 4.99, 5, 9.99, 10, 19.99, 20, 50]) {
+      const n = m.liveUids(1, now, out);
+      const live = Array.from(out.subarray(0, n)).sort((a, b) => a - b);
+      expect(live).toEqual([5, 6, 7, 9].filter((u) => m.has(1, u, now)));
+    }
+    expect(m.liveUids(7, 0, out)).toBe(0);
+  });
   it('capacity 0 remembers nothing', () => {
     const m = new GazeMemory(0);
     m.remember(0, 1, 100);

@@ -3,6 +3,7 @@ import { configWith } from '../../../src/sim/config/defaults';
 import { getScene, sceneNames } from '../../../src/sim/scene/scene-registry';
 import { Simulation } from '../../../src/sim/simulation';
 import { BruteForceIndex } from '../../../src/sim/spatial/brute-force-index';
+import { LayeredGrid } from '../../../src/sim/spatial/layered-grid';
 import { UniformGrid } from '../../../src/sim/spatial/uniform-grid';
 
 /** Everything an observer can see of one step: positions, gaze and pose of every slot, and the events. */
@@ -16,10 +17,12 @@ function snapshot(sim: Simulation, events: string[]): string {
 }
 
 describe('the simulation does not depend on the neighbour index', () => {
-  it.each(sceneNames())('scene %s: the uniform grid and the brute-force reference give identical runs', (scene) => {
+  it.each(sceneNames().flatMap((scene) => [[scene, 'uniform'], [scene, 'layered']] as const))('scene %s: the %s grid and the brute-force reference give identical runs', (scene, kind) => {
     const cfg = configWith({ seed: 5, scene });
     const a = new Simulation(cfg, getScene(scene), { index: new BruteForceIndex() });
-    const b = new Simulation(cfg, getScene(scene), { index: new UniformGrid() });
+    // minStatics 1: the default scenes hold only a few dozen static objects (the tiled street thousands).
+    const grid = kind === 'uniform' ? new UniformGrid() : new LayeredGrid({ minStatics: 1 });
+    const b = new Simulation(cfg, getScene(scene), { index: grid });
     const ea: string[] = [];
     const eb: string[] = [];
     a.on((e) => ea.push(JSON.stringify(e)));
@@ -42,6 +45,11 @@ describe('the simulation does not depend on the neighbour index', () => {
         ea.length = 0;
         eb.length = 0;
       }
+    }
+    // The layered grid really layered the scene: its static objects were frozen once and kept.
+    if (grid instanceof LayeredGrid) {
+      expect(grid.staticEnd).toBe(b.crowd.staticEnd);
+      expect(grid.invalidations).toBe(0);
     }
     // Not a vacuous comparison: people moved and gazed.
     expect(events).toBeGreaterThan(10);

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { RngStreams } from '../../../src/sim/random/rng-streams';
-import { sortSlotsAscending } from '../../../src/sim/spatial/sort-slots';
+import { sortSlotRange, sortSlotsAscending } from '../../../src/sim/spatial/sort-slots';
 
 describe('sortSlotsAscending', () => {
   it('sorts any prefix ascending in place, for short and long lists, runs and duplicates', () => {
@@ -20,6 +20,17 @@ describe('sortSlotsAscending', () => {
         // Entries beyond the count are untouched.
         expect(Array.from(ids.subarray(n))).toEqual([-99, -99, -99]);
       }
+    }
+  });
+  it('sortSlotRange sorts only ids[from, to), leaving the rest untouched', () => {
+    const rng = new RngStreams(8).stream('range');
+    for (const [from, to] of [[0, 0], [3, 3], [5, 6], [7, 30], [10, 110], [1, 1500]] as const) {
+      const ids = Int32Array.from({ length: to + 4 }, () => Math.floor(rng.next() * 1e5));
+      const before = Array.from(ids);
+      sortSlotRange(ids, from, to, new Int32Array(to));
+      expect(Array.from(ids.subarray(0, from))).toEqual(before.slice(0, from));
+      expect(Array.from(ids.subarray(from, to))).toEqual(before.slice(from, to).sort((a, b) => a - b));
+      expect(Array.from(ids.subarray(to))).toEqual(before.slice(to));
     }
   });
 });

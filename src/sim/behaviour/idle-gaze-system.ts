@@ -24,6 +24,8 @@ import type { GazeInspection } from './gaze-inspection';
 const FL = { ...Flag };
 const GM = { ...GazeMode };
 const PERSON = Kind.person;
+/** Live and perceivable iff (flags & PERCEIVABLE_MASK) === Flag.active. */
+const PERCEIVABLE_MASK = Flag.active | Flag.unperceivable;
 
 /** Agent roles: a subject (events, exposure) or an ambient person (config.crowd.ambientGaze 'model': no events). */
 const Role = { none: 0, subject: 1, ambient: 2 } as const;
@@ -41,8 +43,10 @@ const NO_TYPE = 255;
  * choice probability (profile biases, memory excluded), look at it with its look probability and
  * a drawn duration, else fall back to a relative direction. During a gaze, watchfulness may cut it
  * for a newcomer, but never before the gaze's type minimum duration. Every step: a gaze whose
- * duration elapsed ends (at its planned end time) and the next gaze is decided at once from a fresh
- * perception, so that a subject's gaze time has no gaps; the gaze point is refreshed so that moving
+ * duration elapsed ends (at its planned end time) and the next gaze is decided at once, so that a
+ * subject's gaze time has no gaps, from the last tick's perception (perception is updated at the
+ * behaviour's frequency, as in CADIA Populus, paper footnote 4: the entities perceived then that
+ * still exist, re-classified from their current positions); the gaze point is refreshed so that moving
  * targets are tracked. A target that leaves the perception range keeps being tracked until the
  * gaze's planned end (people keep looking at a passing car); a target that despawns leaves the
  * gaze on its last known point until the planned end. So every model gaze lasts within its type's
@@ -311,8 +315,10 @@ export class IdleGazeSystem implements SimSystem {
       this.nextTick[s] = next;
       this.tick(ctx, s);
     } else if (ended) {
-      // The next gaze follows at once (no gap in the subject's gaze time), from a fresh perception.
-      this.perceiveInto(ctx, s, this.set, this.neighbours);
+      // The next gaze follows at once (no gap in the subject's gaze time), decided on the last
+      // tick's perception: the behaviour updates its perception at its own frequency (paper,
+      // Section 4 and its footnote 4), so no new query here; see perceiveLast.
+      this.perceiveLast(ctx, s, this.set, this.neighbours);
       this.decide(ctx, s);
     }
     this.refreshPoint(w, s);
@@ -340,6 +346,28 @@ export class IdleGazeSystem implements SimSystem {
   private perceiveInto(ctx: SimContext, s: number, set: PerceivedSet, buf: NeighbourBuffer): void {
     const w = ctx.world;
     ctx.index.query(w, w.posX[s]!, w.posY[s]!, this.perception.social.rangeM, s, buf);
+    perceive(w, s, buf, this.perception, set);
+    this.classify(ctx, s, set);
+  }
+
+  /**
+   * The perception of the last tick, brought up to date without a new neighbour query: the
+   * entities perceived at that tick (`prev`, ascending slots) that still exist (same uid, live,
+   * perceivable) are classified again from their current positions and the subject's current
+   * facing (zone, area, view, distance, closing speed), so entities that left the range drop
+   * out; entities that came into view since then are seen from the next tick on. No random draw.
+   */
+  private perceiveLast(ctx: SimContext, s: number, set: PerceivedSet, buf: NeighbourBuffer): void {
+    const w = ctx.world;
+    const flags = w.flags;
+    const uid = w.uid;
+    const prev = this.prev[s]!;
+    const n = this.prevCount[s]!;
+    buf.clear();
+    for (let j = 0; j < n; j++) {
+      const e = prev[2 * j]!;
+      if (e < w.count && uid[e] === prev[2 * j + 1] && (flags[e]! & PERCEIVABLE_MASK) === FL.active) buf.push(e);
+    }
     perceive(w, s, buf, this.perception, set);
     this.classify(ctx, s, set);
   }

@@ -114,6 +114,59 @@ describe('IdleGazeSystem: the paper\'s idle-gaze behaviour for every subject', (
     }
   });
 
+  it('perception is updated at the behaviour frequency only: a gaze that ends between ticks is followed from the last tick\'s perception, without a new query', () => {
+    const { h, s } = street({ seed: 12 });
+    const w = h.ctx.world;
+    const index = h.ctx.index;
+    const query = index.query.bind(index);
+    let queries = 0;
+    index.query = (...args) => {
+      queries++;
+      query(...args);
+    };
+    h.run(20);
+    const mine = starts(h.events).filter((g) => g.agent === w.uid[s]);
+    // One query per tick (4 Hz for 20 s, the first within the first interval), none at gaze ends,
+    // though many gazes started between ticks.
+    expect(queries).toBeGreaterThanOrEqual(79);
+    expect(queries).toBeLessThanOrEqual(80);
+    const between = mine.filter((g) => Math.abs(g.start * 4 - Math.round(g.start * 4)) > 1e-6 && g.reason === 'choice');
+    expect(between.length).toBeGreaterThan(10);
+  });
+
+  it('a gaze decided between ticks never picks an entity that left since the last tick', () => {
+    const { h, s } = street({ seed: 4 });
+    const w = h.ctx.world;
+    // More subjects walking along, so that many gazes are decided between ticks.
+    const subjects = [s];
+    for (let i = 1; i < 8; i++) subjects.push(addPerson(w, -i * 0.8, (i % 3) - 1, { subject: true, vx: 1.3, gender: i % 2 === 0 ? 'male' : 'female' }));
+    let picked = 0;
+    h.ctx.events.on((e) => {
+      if (e.type !== 'gaze-start' || e.gaze.targetId === null) return;
+      picked++;
+      expect(w.slotOf(e.gaze.targetId)).toBeGreaterThanOrEqual(0);
+    });
+    // People leave and come back (new uids) in turns of a few steps, so that many decisions
+    // between ticks fall while the people perceived at the last tick are gone.
+    let gone: [number, number][] = [];
+    let step = 0;
+    h.run(30, (hh) => {
+      const ww = hh.ctx.world;
+      if (step++ % 7 !== 0) return;
+      if (gone.length > 0) {
+        for (const [x, y] of gone) addPerson(ww, x, y, { vx: -1.2, yaw: Math.PI });
+        gone = [];
+        return;
+      }
+      for (let i = 0; i < ww.count; i++) {
+        if (subjects.includes(i) || !ww.isActive(i) || ww.kind[i] !== 0) continue;
+        gone.push([ww.posX[i]!, ww.posY[i]!]);
+        ww.remove(i);
+      }
+    });
+    expect(picked).toBeGreaterThan(100);
+  });
+
   it('a gaze whose target despawns stays on its last known point until its planned end (elapsed)', () => {
     const h = harness('waiting', { waiting: { table: { social: { object: { look: 1, minS: 30, maxS: 30, avgS: 30 } } } } });
     const w = h.ctx.world;

@@ -5,9 +5,11 @@ import { UniformGrid, type UniformGridOptions } from './uniform-grid';
 /** Options of a {@link LayeredGrid}. */
 export interface LayeredGridOptions extends UniformGridOptions {
   /**
-   * Edge of a cell of the static layer's candidate lists, metres (default 4). Every cell keeps the
+   * Edge of a cell of the static layer's candidate lists, metres (default 8). Every cell keeps the
    * statics that can lie within the query radius of a point in it, so smaller cells test fewer
-   * candidates but keep more list entries (about pi (r + cell)^2 / cell^2 per static).
+   * candidates but keep more list entries (about pi (r + cell)^2 / cell^2 per static: at the
+   * 25 m perception range, 43 with 8 m cells, 143 with 4 m; the tiled street at 10,000 people
+   * holds 0.6 M entries, 2.4 MB, with 8 m and 2 M with 4 m, for no measurable speed difference).
    */
   staticCellM?: number;
   /**
@@ -93,7 +95,7 @@ export class LayeredGrid implements NeighbourIndex {
   constructor(options: LayeredGridOptions = {}) {
     this.moving = new UniformGrid(options);
     this.statics = new UniformGrid(options);
-    const cell = options.staticCellM ?? 4;
+    const cell = options.staticCellM ?? 8;
     if (!(cell > 0) || !Number.isFinite(cell)) {
       throw new RangeError(`LayeredGrid staticCellM = ${String(cell)}; expected a finite number of metres above 0`);
     }

@@ -412,15 +412,39 @@ export class IdleGazeSystem implements SimSystem {
     }
   }
 
+  /**
+   * One behaviour tick: a fresh perception, watchfulness during a gaze, a decision without one,
+   * and the perceived entities kept for the next tick. The classification (potential targets,
+   * types, memory) is only computed when something reads it: during a gaze that watchfulness may
+   * not cut yet (its type minimum not reached, or watchfulness off), the tick only keeps what it
+   * perceived.
+   */
   private tick(ctx: SimContext, s: number): void {
     const set = this.set;
-    this.perceiveInto(ctx, s, set, this.neighbours);
-    if (this.behaviour === 'model' && this.open[s] === 1) this.watchTick(ctx, s);
-    else if (this.behaviour === 'random' && this.open[s] === 1 && ctx.world.gazeMode[s] === GM.entity && set.indexOf(this.tgtSlot[s]!, this.tgtUid[s]!) < 0) {
+    const w = ctx.world;
+    ctx.index.query(w, w.posX[s]!, w.posY[s]!, this.perception.social.rangeM, s, this.neighbours);
+    perceive(w, s, this.neighbours, this.perception, set);
+    let classified = false;
+    if (this.behaviour === 'model' && this.open[s] === 1) {
+      if (this.watchMayCut(ctx, s)) {
+        this.classify(ctx, s, set);
+        classified = true;
+        this.watchTick(ctx, s);
+      }
+    } else if (this.behaviour === 'random' && this.open[s] === 1 && w.gazeMode[s] === GM.entity && set.indexOf(this.tgtSlot[s]!, this.tgtUid[s]!) < 0) {
       this.endGaze(ctx, s, 'lost', ctx.time);
     }
-    if (this.open[s] === 0) this.decide(ctx, s);
+    if (this.open[s] === 0) {
+      if (!classified) this.classify(ctx, s, set);
+      this.decide(ctx, s);
+    }
     this.storePerceived(s);
+  }
+
+  /** Whether watchfulness may cut the open gaze of `s` now (enabled, some criterion on, past the type minimum). */
+  private watchMayCut(ctx: SimContext, s: number): boolean {
+    const wc = this.watch;
+    return wc.enabled && (wc.higherArea || wc.closerZone) && !(ctx.time < this.minEnd[s]! - 1e-9);
   }
 
   /** A new gaze from the current PerceivedSet, by the configured behaviour (nothing for 'none'). */

@@ -69,7 +69,8 @@ export class PedestrianSteering {
     // it reaches in lookAheadS at its highest speed (the avoidance looks that far ahead).
     const body = scene.pedestrians.body.radiusM;
     const vmax = Math.max(scene.pedestrians.speed.maxMps, scene.subjects.speed?.maxMps ?? 0) * this.maxFactor;
-    this.obstacles = new StaticObstacles(scene, this.obst.marginM + body + vmax * this.obst.lookAheadS + 0.05);
+    // The near lists: the margin plus the body (avoidance at the current point, contact tests).
+    this.obstacles = new StaticObstacles(scene, this.obst.marginM + body + vmax * this.obst.lookAheadS + 0.05, this.obst.marginM + body + 0.05);
     this.walkable = new WalkableArea(scene, scene.pedestrians.body.radiusM);
     this.target[6] = this.reachM;
     this.target[7] = EXACT_REACH_M;

@@ -28,9 +28,24 @@ export class StaticObstacles {
   rows = 1;
   cellStart: Int32Array;
   cellItems: Int32Array;
+  /**
+   * The same cells with a second, shorter reach (`nearReachM`): the obstacles within that distance
+   * of each cell (CSR like cellStart/cellItems; a subset of each cell's list, also ascending). The
+   * contact tests and the avoidance at the current point need only this much, and most cells of
+   * a sidewalk hold none or one such obstacle instead of the few of the long reach.
+   */
+  readonly nearReachM: number;
+  /** Reach of the cell lists, metres. */
+  readonly reachM: number;
+  nearStart: Int32Array;
+  nearItems: Int32Array;
 
-  /** `reachM`: how far from an obstacle a query point may be and still need it, metres. */
-  constructor(scene: SceneDefinition, reachM: number) {
+  /**
+   * `reachM`: how far from an obstacle a query point may be and still need it, metres;
+   * `nearReachM` (at most reachM): the reach of the near lists, metres.
+   */
+  constructor(scene: SceneDefinition, reachM: number, nearReachM = reachM) {
+    if (!(nearReachM >= 0 && nearReachM <= reachM)) throw new RangeError(`StaticObstacles nearReachM = ${nearReachM} m; expected 0 <= nearReachM <= reachM (${reachM} m)`);
     type Obs = { x: number; y: number; yaw: number; l: number; w: number; round: boolean };
     const list: Obs[] = [];
     for (const o of scene.layout.objects) if (o.solid) list.push({ x: o.x, y: o.y, yaw: o.yawDeg * DEG, l: o.lengthM, w: o.widthM, round: o.round });
@@ -53,10 +68,18 @@ export class StaticObstacles {
     this.minY = g.yMin - reachM;
     this.cols = Math.max(1, Math.ceil((g.xMax - g.xMin + 2 * reachM) / this.cellM));
     this.rows = Math.max(1, Math.ceil((g.yMax - g.yMin + 2 * reachM) / this.cellM));
+    this.nearReachM = nearReachM;
+    this.reachM = reachM;
+    [this.cellStart, this.cellItems] = this.bucket(reachM);
+    [this.nearStart, this.nearItems] = this.bucket(nearReachM);
+  }
+
+  /** The obstacles whose axis-aligned bounds grown by `reachM` overlap each cell, ascending (CSR). */
+  private bucket(reachM: number): [Int32Array, Int32Array] {
     const cells = this.cols * this.rows;
     const buckets: number[][] = [];
     for (let c = 0; c < cells; c++) buckets.push([]);
-    for (let i = 0; i < n; i++) {
+    for (let i = 0; i < this.count; i++) {
       // Axis-aligned bounds of the (rotated) obstacle, grown by the reach.
       const ex = this.radius[i]! > 0 ? this.radius[i]! : Math.abs(this.cos[i]!) * this.halfL[i]! + Math.abs(this.sin[i]!) * this.halfW[i]!;
       const ey = this.radius[i]! > 0 ? this.radius[i]! : Math.abs(this.sin[i]!) * this.halfL[i]! + Math.abs(this.cos[i]!) * this.halfW[i]!;
@@ -64,13 +87,14 @@ export class StaticObstacles {
       const r0 = this.rowOf(this.cy[i]! - ey - reachM), r1 = this.rowOf(this.cy[i]! + ey + reachM);
       for (let r = r0; r <= r1; r++) for (let c = c0; c <= c1; c++) buckets[r * this.cols + c]!.push(i);
     }
-    this.cellStart = new Int32Array(cells + 1);
+    const start = new Int32Array(cells + 1);
     let total = 0;
-    for (let c = 0; c < cells; c++) { this.cellStart[c] = total; total += buckets[c]!.length; }
-    this.cellStart[cells] = total;
-    this.cellItems = new Int32Array(total);
+    for (let c = 0; c < cells; c++) { start[c] = total; total += buckets[c]!.length; }
+    start[cells] = total;
+    const items = new Int32Array(total);
     let k = 0;
-    for (let c = 0; c < cells; c++) for (const i of buckets[c]!) this.cellItems[k++] = i;
+    for (let c = 0; c < cells; c++) for (const i of buckets[c]!) items[k++] = i;
+    return [start, items];
   }
 
   private colOf(x: number): number {
@@ -145,5 +169,16 @@ export class StaticObstacles {
     c = c < 0 ? 0 : c >= this.cols ? this.cols - 1 : c;
     r = r < 0 ? 0 : r >= this.rows ? this.rows - 1 : r;
     return r * this.cols + c;
+  }
+
+  /**
+   * As cellAt, but -1 when the tile point (q[0], q[1]) lies outside the grid (cellAt would clamp it
+   * to a border cell, whose lists are then not the obstacles near the point). Only for a point
+   * inside its cell do the near lists hold every obstacle within nearReachM of it.
+   */
+  cellInside(q: Float64Array): number {
+    const c = Math.floor((q[0]! - this.minX) / this.cellM);
+    const r = Math.floor((q[1]! - this.minY) / this.cellM);
+    return c >= 0 && c < this.cols && r >= 0 && r < this.rows ? r * this.cols + c : -1;
   }
 }

@@ -64,13 +64,16 @@ export function avoidPeople(world: World, self: number, nb: NeighbourBuffer, com
 
 /**
  * Hard non-overlap between people: moves `self` out of anyone closer than the sum of their radii
- * (half the overlap when the other also moves, all of it when the other stands still). Positions
- * are updated in place; slots are processed in ascending order, so the result is deterministic.
+ * (half the overlap when the other also moves, all of it when the other stands still). The
+ * candidates are ids[from .. from + count) (ascending slots: a neighbour query's result or a
+ * walker's contact list; non-people and removed slots are skipped). Positions are updated in
+ * place; candidates are processed in ascending order, so the result is deterministic.
  */
-export function separateHard(world: World, self: number, nb: NeighbourBuffer, otherMoves: (slot: number) => boolean): void {
+export function separateHard(world: World, self: number, ids: Int32Array, from: number, count: number, otherMoves: (slot: number) => boolean): void {
   const { posX, posY, radius, flags } = world;
-  for (let k = 0; k < nb.count; k++) {
-    const j = nb.ids[k]!;
+  const end = from + count;
+  for (let k = from; k < end; k++) {
+    const j = ids[k]!;
     if ((flags[j]! & Flag.person) === 0 || (flags[j]! & Flag.active) === 0) continue;
     const px = posX[self]! - posX[j]!, py = posY[self]! - posY[j]!;
     const min = radius[self]! + radius[j]!;

@@ -125,7 +125,7 @@ export class CrowdSystem implements SimSystem {
     const w = ctx.world, a = this.agents, L = this.layout, dt = ctx.dt;
     a.grow(w.capacity);
     this.spawner.beginStep();
-    this.steering.beginStep();
+    this.steering.beginStep(ctx.stepIndex, w.capacity);
     this.crossingBusy.fill(0);
     this.findOpenBuses(ctx);
     const turnIo = this.turnIo;

@@ -19,6 +19,16 @@ export const WalkResult = { walking: 0, arrived: 1 } as const;
 const EXACT_REACH_M = 0.2;
 /** Arrival: a walker slows down over this distance before an exact final point, metres. */
 const ARRIVE_M = 1.0;
+/** Most people a walker's contact list holds; a walker with more near it queries every step instead. */
+const CONTACT_MAX = 16;
+/**
+ * Extra reach of a contact list beyond contact plus the largest approach between two updates,
+ * metres: covers the hard corrections (pushes out of people, objects, off the road), which are
+ * not bounded by the speed cap.
+ */
+const CONTACT_SLACK_M = 0.3;
+/** Step stamp of a walker that never computed its avoidance (far in the past). */
+const NEVER = -(2 ** 30);
 
 /**
  * Steering of one walking person per step (Reynolds-style behaviours summed into a desired
@@ -28,7 +38,18 @@ const ARRIVE_M = 1.0;
  * avoidance of solid objects (through the static obstacle grid, built once), a wait at the kerb before a crossing until no
  * car is near. After the move, hard constraints keep bodies from overlapping, out of objects and
  * on the sidewalks or crossings. The body turns toward the walking direction at a bounded rate.
- * Allocates nothing per call.
+ * Allocates nothing per call once its per-slot arrays have grown to the world's capacity.
+ *
+ * Rates: path following, the move and the hard constraints run every step. The avoidance of
+ * people and objects (the neighbour query and both avoidance terms, most of the cost) runs at the
+ * scene's `steering.avoidanceRateHz`: every `avoidEvery` steps per walker, staggered by slot
+ * (walker i on the steps where (step + i) % avoidEvery = 0, and on its first step as a walker),
+ * its velocity correction kept in between, as crowd simulations commonly update local avoidance
+ * below the frame rate. The hard separation needs the people in contact every step: each
+ * avoidance update keeps a contact list of the neighbours within contact plus the largest
+ * approach until the next update (both at the top speed) plus CONTACT_SLACK_M, a superset of
+ * everyone who can touch the walker before then (people spawned in between are placed clear of
+ * others and see the walker in their own first update).
  */
 export class PedestrianSteering {
   readonly obstacles: StaticObstacles;
@@ -52,6 +73,20 @@ export class PedestrianSteering {
   private readonly tau: number;
   private readonly maxFactor: number;
   private readonly turnRate: number;
+  /** Steps between two avoidance updates of one walker (from the scene's avoidanceRateHz, at least 1). */
+  readonly avoidEvery: number;
+  /** Reach of a contact list, metres (see the class comment). */
+  readonly contactM: number;
+  /** The step being computed (ctx.stepIndex, set by beginStep). */
+  private stepIndex = 0;
+  /** Per slot: the kept avoidance velocity (m/s), the step and world uid of its update. */
+  private avoidX = new Float64Array(0);
+  private avoidY = new Float64Array(0);
+  private avoidStep = new Int32Array(0);
+  private avoidUid = new Int32Array(0);
+  /** Per slot: contact list (CONTACT_MAX slots from slot * CONTACT_MAX, ascending) and its length (-1: too many, query every step). */
+  private contactIds = new Int32Array(0);
+  private contactCount = new Int32Array(0);
   private agentsRef: CrowdAgents | null = null;
   /** Whether the other person in a hard contact moves too (walkers share the correction). */
   private readonly otherMoves = (j: number): boolean => this.agentsRef !== null && this.agentsRef.role[j] === Role.walker;
@@ -65,6 +100,7 @@ export class PedestrianSteering {
     this.tau = st.relaxationS;
     this.maxFactor = st.maxSpeedFactor;
     this.turnRate = st.turnRateDegS * DEG;
+    this.avoidEvery = Math.max(1, Math.round(1 / (st.avoidanceRateHz * dt)));
     // An obstacle matters to a person within margin + radius of it, at its position or at the point
     // it reaches in lookAheadS at its highest speed (the avoidance looks that far ahead).
     const body = scene.pedestrians.body.radiusM;
@@ -72,6 +108,8 @@ export class PedestrianSteering {
     // The near lists: the margin plus the body (avoidance at the current point, contact tests).
     this.obstacles = new StaticObstacles(scene, this.obst.marginM + body + vmax * this.obst.lookAheadS + 0.05, this.obst.marginM + body + 0.05);
     this.walkable = new WalkableArea(scene, scene.pedestrians.body.radiusM);
+    // Two people approach each other by at most twice the top speed times the steps until the next update.
+    this.contactM = 2 * body + 2 * vmax * this.avoidEvery * dt + CONTACT_SLACK_M;
     this.target[6] = this.reachM;
     this.target[7] = EXACT_REACH_M;
   }
@@ -121,16 +159,23 @@ export class PedestrianSteering {
       }
     }
 
-    // People and objects.
-    const acc = this.acc;
-    acc[0] = 0; acc[1] = 0;
-    people.queryAround(world, i, this.nb);
-    avoidPeople(world, i, this.nb, agents.comfort, this.avoid, acc);
+    // People and objects: recomputed when due (see the class comment), else the kept correction.
     const r = world.radius[i]!;
-    const ai = this.avoidIn;
-    ai[0] = lx; ai[1] = ly; ai[2] = world.velX[i]!; ai[3] = world.velY[i]!; ai[4] = dvx; ai[5] = dvy; ai[6] = r;
-    avoidObstacles(this.obstacles, ai, this.obst, acc, this.obsScratch);
-    dvx += acc[0]!; dvy += acc[1]!;
+    const uid = world.uid[i]!, every = this.avoidEvery, si = this.stepIndex;
+    const fresh = this.avoidUid[i] !== uid || (si + i) % every === 0 || si - this.avoidStep[i]! >= every;
+    if (fresh) {
+      const acc = this.acc;
+      acc[0] = 0; acc[1] = 0;
+      people.queryAround(world, i, this.nb);
+      avoidPeople(world, i, this.nb, agents.comfort, this.avoid, acc);
+      const ai = this.avoidIn;
+      ai[0] = lx; ai[1] = ly; ai[2] = world.velX[i]!; ai[3] = world.velY[i]!; ai[4] = dvx; ai[5] = dvy; ai[6] = r;
+      avoidObstacles(this.obstacles, ai, this.obst, acc, this.obsScratch);
+      this.avoidX[i] = acc[0]!; this.avoidY[i] = acc[1]!;
+      this.avoidUid[i] = uid; this.avoidStep[i] = si;
+      this.keepContacts(world, i);
+    }
+    dvx += this.avoidX[i]!; dvy += this.avoidY[i]!;
     const vmax = pref * this.maxFactor;
     let s2 = dvx * dvx + dvy * dvy;
     if (s2 > vmax * vmax) { const s = vmax / Math.sqrt(s2); dvx *= s; dvy *= s; }
@@ -146,7 +191,13 @@ export class PedestrianSteering {
     world.posY[i] = world.posY[i]! + vy * dt;
 
     // Hard constraints: people, then objects, then sidewalks and crossings.
-    separateHard(world, i, this.nb, this.otherMoves);
+    const nc = this.contactCount[i]!;
+    if (nc >= 0) separateHard(world, i, this.contactIds, i * CONTACT_MAX, nc, this.otherMoves);
+    else {
+      // Too many people near for a contact list: this walker's own query, every step.
+      if (!fresh) people.queryAround(world, i, this.nb);
+      separateHard(world, i, this.nb.ids, 0, this.nb.count, this.otherMoves);
+    }
     const pos = this.pos;
     pos[0] = world.posX[i]! - ox; pos[1] = world.posY[i]! - oy; pos[2] = r;
     pushOutOfObstacles(this.obstacles, pos, this.obsScratch);
@@ -169,9 +220,52 @@ export class PedestrianSteering {
     return WalkResult.walking;
   }
 
-  /** Start of a step: no body turns queued. */
-  beginStep(): void {
+  /**
+   * Keeps as the contact list of `i` the neighbours of its fresh query (this.nb, ascending) within
+   * contactM of it now; -1 if more than CONTACT_MAX.
+   */
+  private keepContacts(world: World, i: number): void {
+    const { posX, posY } = world;
+    const x = posX[i]!, y = posY[i]!, m2 = this.contactM * this.contactM;
+    const nb = this.nb, ids = this.contactIds, base = i * CONTACT_MAX;
+    let n = 0;
+    for (let k = 0; k < nb.count; k++) {
+      const j = nb.ids[k]!;
+      const dx = posX[j]! - x, dy = posY[j]! - y;
+      if (dx * dx + dy * dy > m2) continue;
+      if (n === CONTACT_MAX) { n = -1; break; }
+      ids[base + n++] = j;
+    }
+    this.contactCount[i] = n;
+  }
+
+  /**
+   * For checks: copies the contact list of walker `slot` (from its last avoidance update) into
+   * `out`; false (out empty) when it had too many people near for a list and queries every step.
+   */
+  contactsOf(slot: number, out: NeighbourBuffer): boolean {
+    out.clear();
+    const n = slot < this.contactCount.length ? this.contactCount[slot]! : 0;
+    for (let k = 0; k < n; k++) out.push(this.contactIds[slot * CONTACT_MAX + k]!);
+    return n >= 0;
+  }
+
+  /**
+   * Start of step `stepIndex` (ctx.stepIndex): no body turns queued; the per-slot arrays grown
+   * to `capacity` slots (the world's).
+   */
+  beginStep(stepIndex: number, capacity: number): void {
     this.turnCount = 0;
+    this.stepIndex = stepIndex;
+    if (capacity > this.avoidX.length) {
+      const cap = Math.max(capacity, this.avoidX.length * 2, 64);
+      const f64 = (a: Float64Array) => { const b = new Float64Array(cap); b.set(a); return b; };
+      const i32 = (a: Int32Array, fill: number) => { const b = new Int32Array(cap).fill(fill); b.set(a); return b; };
+      this.avoidX = f64(this.avoidX); this.avoidY = f64(this.avoidY);
+      this.avoidStep = i32(this.avoidStep, NEVER); this.avoidUid = i32(this.avoidUid, -1);
+      this.contactCount = i32(this.contactCount, 0);
+      const c = new Int32Array(cap * CONTACT_MAX); c.set(this.contactIds); this.contactIds = c;
+    }
   }
 
   /**

@@ -136,6 +136,11 @@ const steeringSchema = z
     obstacleGainMps: speedMps,
     waypointReachM: lengthM.describe('Distance at which a waypoint counts as reached, metres'),
     turnRateDegS: z.number().gt(0).max(3600).describe('Fastest turn of the body, degrees per second'),
+    avoidanceRateHz: z
+      .number()
+      .gt(0)
+      .max(1000)
+      .describe('How often each walker recomputes its avoidance of people and objects, Hz (staggered across walkers; rounded to a whole number of simulation steps, at most once per step); the move and the hard constraints run every step'),
     maxSpeedFactor: z.number().min(1).max(3).describe('Top speed as a multiple of the preferred speed'),
   })
   .strict();

@@ -5,6 +5,8 @@ import { configWith } from '../../../src/sim/config/defaults';
 import { getScene } from '../../../src/sim/scene/scene-registry';
 import { Simulation } from '../../../src/sim/simulation';
 import { Flag, GazeMode } from '../../../src/sim/world/world';
+import { Role } from '../../../src/sim/crowd/crowd-agents';
+import { NeighbourBuffer } from '../../../src/sim/spatial/neighbour-index';
 import { people, simOf } from './crowd-probe';
 
 describe('CrowdSystem', () => {
@@ -17,6 +19,46 @@ describe('CrowdSystem', () => {
     const c = simOf('busstop', { seed: 4 });
     c.runFor(20);
     expect(Array.from(c.world.posX.subarray(0, 60))).not.toEqual(Array.from(a.world.posX.subarray(0, 60)));
+  });
+
+  it('updates the avoidance at the scene rate and keeps everyone who can touch a walker in its contact list', () => {
+    const sim = simOf('street', { seed: 7, crowd: { subjects: 300 } });
+    const st = sim.crowd.steering, w = sim.world, a = sim.crowd.agents;
+    // 15 Hz at 60 Hz: every 4th step.
+    expect(sim.ctx.scene.pedestrians.steering.avoidanceRateHz).toBe(15);
+    expect(st.avoidEvery).toBe(Math.round(sim.config.stepHz / 15));
+    const firstSeen = new Map<number, number>();
+    const nb = new NeighbourBuffer(32);
+    let checked = 0, inContact = 0;
+    for (let s = 0; s < 12 * sim.config.stepHz; s++) {
+      sim.step();
+      const ps = people(w);
+      // People by 1 m cell, for the pairs within contact (brute force over the 3 x 3 cells around).
+      const cells = new Map<string, number[]>();
+      for (const i of ps) {
+        if (!firstSeen.has(w.uid[i]!)) firstSeen.set(w.uid[i]!, s);
+        const k = `${Math.floor(w.posX[i]!)},${Math.floor(w.posY[i]!)}`;
+        cells.set(k, [...(cells.get(k) ?? []), i]);
+      }
+      for (const i of ps) {
+        if (a.role[i] !== Role.walker || !st.contactsOf(i, nb)) continue;
+        const list = new Set(Array.from(nb.ids.subarray(0, nb.count)));
+        const cx = Math.floor(w.posX[i]!), cy = Math.floor(w.posY[i]!);
+        for (let dx = -1; dx <= 1; dx++) for (let dy = -1; dy <= 1; dy++) for (const j of cells.get(`${cx + dx},${cy + dy}`) ?? []) {
+          if (j === i) continue;
+          // Touching now, or within 5 cm of it.
+          if (Math.hypot(w.posX[i]! - w.posX[j]!, w.posY[i]! - w.posY[j]!) >= w.radius[i]! + w.radius[j]! + 0.05) continue;
+          // Someone who appeared since i's last update is not in its list (it sees i in its own first update).
+          if (firstSeen.get(w.uid[j]!)! > s - st.avoidEvery) continue;
+          inContact++;
+          expect(list.has(j)).toBe(true);
+        }
+        checked++;
+      }
+    }
+    expect(checked).toBeGreaterThan(100000);
+    expect(inContact).toBeGreaterThan(100);
+    console.log(`contact lists: ${checked} walker-steps checked, ${inContact} pairs within contact + 5 cm, all listed`);
   });
 
   it('gives non-subjects a facing gaze ahead at eye height (ambientGaze facing)', () => {

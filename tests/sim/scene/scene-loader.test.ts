@@ -73,6 +73,22 @@ describe('loadScene', () => {
     expect(paths).toEqual(expect.arrayContaining(['situation', 'layout.objects[0].kind', 'layout.ground.xMax']));
   });
 
+  it('requires the avoidance rate in Hz, above 0, naming the field', () => {
+    for (const v of [0, -15, 'fast', undefined]) {
+      const bad = copy(streetJson) as unknown as { pedestrians: { steering: Record<string, unknown> } };
+      if (v === undefined) delete bad.pedestrians.steering.avoidanceRateHz;
+      else bad.pedestrians.steering.avoidanceRateHz = v;
+      const r = validateScene(bad);
+      expect(r.ok).toBe(false);
+      if (r.ok) return;
+      expect(r.issues.map((i) => i.path)).toEqual(['pedestrians.steering.avoidanceRateHz']);
+      expect(r.issues[0]!.message.startsWith('pedestrians.steering.avoidanceRateHz: got ')).toBe(true);
+    }
+    const ok = copy(streetJson) as unknown as { pedestrians: { steering: Record<string, unknown> } };
+    ok.pedestrians.steering.avoidanceRateHz = 60;
+    expect(validateScene(ok).ok).toBe(true);
+  });
+
   it('rejects input that is not a scene at all', () => {
     expect(() => loadScene(null)).toThrow(SceneError);
     expect(() => loadScene('street')).toThrow(/\(root\)/);

@@ -1,5 +1,6 @@
 import { dcos, dsin } from '../math/det-math';
 import { Flag, GazeMode, type World } from '../world/world';
+import type { CrowdAgents } from './crowd-agents';
 
 /** How far ahead a non-subject looks, metres. */
 const AHEAD_M = 3;
@@ -10,18 +11,22 @@ const AHEAD_M = 3;
  * heads and eyes point somewhere plausible. Subjects are skipped (the idle-gaze behaviour writes
  * theirs); with 'model' the gaze engineer's system handles non-subjects instead. Only slots from
  * `from` on are visited (the crowd passes the end of its static objects, which are no people).
+ * The cos and sin of the facing come from the agents' memo (CrowdAgents.trigYaw), computed again
+ * only when a yaw changed.
  */
-export function applyFacingGaze(world: World, from = 0): void {
+export function applyFacingGaze(world: World, agents: CrowdAgents, from = 0): void {
   const { flags, posX, posY, bodyYaw, lookH } = world;
+  const { trigYaw, trigCos, trigSin } = agents;
   const need = Flag.active | Flag.person;
   for (let i = from; i < world.count; i++) {
     const f = flags[i]!;
     if ((f & need) !== need || (f & Flag.subject) !== 0) continue;
     const yaw = bodyYaw[i]!;
+    if (trigYaw[i] !== yaw) { trigYaw[i] = yaw; trigCos[i] = dcos(yaw); trigSin[i] = dsin(yaw); }
     world.gazeMode[i] = GazeMode.ahead;
     world.gazeTarget[i] = -1;
-    world.gazePointX[i] = posX[i]! + AHEAD_M * dcos(yaw);
-    world.gazePointY[i] = posY[i]! + AHEAD_M * dsin(yaw);
+    world.gazePointX[i] = posX[i]! + AHEAD_M * trigCos[i]!;
+    world.gazePointY[i] = posY[i]! + AHEAD_M * trigSin[i]!;
     world.gazePointH[i] = lookH[i]!;
   }
 }

@@ -8,15 +8,19 @@ import { CrowdAgents, Posture, Role } from './crowd-agents';
  * ahead of the body centre, seated lower), a bag hangs at the right side (0.3 m). Both stay inside
  * the owner's intimate zone (< 0.45 m), so the owner's own object is present there all the time,
  * as in Table 1. Positions are set after everyone moved, every step; velocity and the far-side flag copy the owner's.
- * Only slots from `from` on are visited (the static objects before it carry nothing).
+ * Only slots from `from` on are visited (the static objects before it carry nothing). The cos and
+ * sin of the owner's yaw come from the agents' memo (CrowdAgents.trigYaw).
  */
 export function followOwners(world: World, agents: CrowdAgents, from = 0): void {
   const { posX, posY, bodyYaw } = world;
+  const { trigYaw, trigCos, trigSin } = agents;
   for (let i = from; i < world.count; i++) {
     if (agents.role[i] !== Role.carried || agents.uid[i] !== world.uid[i] || !world.isActive(i)) continue;
     const o = world.owner[i]!;
     if (o < 0 || !world.isActive(o)) continue;
-    const yaw = bodyYaw[o]!, c = dcos(yaw), s = dsin(yaw);
+    const yaw = bodyYaw[o]!;
+    if (trigYaw[o] !== yaw) { trigYaw[o] = yaw; trigCos[o] = dcos(yaw); trigSin[o] = dsin(yaw); }
+    const c = trigCos[o]!, s = trigSin[o]!;
     const sit = agents.posture[o] === Posture.sit;
     // Offsets in the owner's frame: forward f, left l.
     const phone = world.kind[i] === Kind.phone;

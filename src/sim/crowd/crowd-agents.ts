@@ -94,6 +94,15 @@ export class CrowdAgents {
   door = new Float64Array(0);
   /** People still to step off this bus. */
   alightLeft = new Int32Array(0);
+  /**
+   * Memo of the deterministic cos and sin of a body yaw (radians) by slot: trigCos[i], trigSin[i]
+   * are dcos and dsin of trigYaw[i] (NaN: none yet). The loops that place gaze points and carried
+   * objects read the yaw of everyone every step, and a standing or straight-walking person's yaw
+   * stays the same from step to step; keyed by the value, so it is right whoever holds the slot.
+   */
+  trigYaw = new Float64Array(0);
+  trigCos = new Float64Array(0);
+  trigSin = new Float64Array(0);
 
   grow(n: number): void {
     if (n <= this.capacity) return;
@@ -112,6 +121,8 @@ export class CrowdAgents {
     this.speed = f64(this.speed);
     this.busState = u8(this.busState); this.busTimer = f64(this.busTimer); this.door = f64(this.door);
     this.alightLeft = i32(this.alightLeft);
+    const ty = new Float64Array(cap).fill(NaN); ty.set(this.trigYaw); this.trigYaw = ty;
+    this.trigCos = f64(this.trigCos); this.trigSin = f64(this.trigSin);
     this.capacity = cap;
   }
 

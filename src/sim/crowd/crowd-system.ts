@@ -117,7 +117,7 @@ export class CrowdSystem implements SimSystem {
     }
     this.traffic.populate(w, this.agents);
     followOwners(w, this.agents, this.staticEnd);
-    if (ctx.config.crowd.ambientGaze === 'facing') applyFacingGaze(w, this.staticEnd);
+    if (ctx.config.crowd.ambientGaze === 'facing') applyFacingGaze(w, this.agents, this.staticEnd);
   }
 
   update(ctx: SimContext): void {
@@ -157,7 +157,7 @@ export class CrowdSystem implements SimSystem {
     this.spawner.serveBuses(ctx, a, this.traffic, this.staticEnd);
     this.spawner.topUp(ctx, a);
     followOwners(w, a, this.staticEnd);
-    if (ctx.config.crowd.ambientGaze === 'facing') applyFacingGaze(w, this.staticEnd);
+    if (ctx.config.crowd.ambientGaze === 'facing') applyFacingGaze(w, this.agents, this.staticEnd);
   }
 
   /** For each tile, a bus standing at the stop with its doors open (or -1). */

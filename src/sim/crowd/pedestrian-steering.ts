@@ -27,6 +27,13 @@ const CONTACT_MAX = 16;
  * not bounded by the speed cap.
  */
 const CONTACT_SLACK_M = 0.3;
+/**
+ * A walker's body turns toward the direction of its velocity; the goal yaw (a datan2) is computed
+ * again only when that direction moved by more than this since the last time: the sine of the
+ * angle between them, about 0.23 degrees. The facing then lags the walking direction by less than
+ * that, which nobody sees, and a straight walk costs one datan2 instead of one per step.
+ */
+const HEADING_TOLERANCE = 0.004;
 /** Step stamp of a walker that never computed its avoidance (far in the past). */
 const NEVER = -(2 ** 30);
 
@@ -87,6 +94,10 @@ export class PedestrianSteering {
   /** Per slot: contact list (CONTACT_MAX slots from slot * CONTACT_MAX, ascending) and its length (-1: too many, query every step). */
   private contactIds = new Int32Array(0);
   private contactCount = new Int32Array(0);
+  /** Per slot: unit walking direction of the last goal yaw computed (0, 0: none) and that yaw, radians. */
+  private headX = new Float64Array(0);
+  private headY = new Float64Array(0);
+  private headYaw = new Float64Array(0);
   private agentsRef: CrowdAgents | null = null;
   /** Whether the other person in a hard contact moves too (walkers share the correction). */
   private readonly otherMoves = (j: number): boolean => this.agentsRef !== null && this.agentsRef.role[j] === Role.walker;
@@ -264,21 +275,33 @@ export class PedestrianSteering {
       this.avoidX = f64(this.avoidX); this.avoidY = f64(this.avoidY);
       this.avoidStep = i32(this.avoidStep, NEVER); this.avoidUid = i32(this.avoidUid, -1);
       this.contactCount = i32(this.contactCount, 0);
+      this.headX = f64(this.headX); this.headY = f64(this.headY); this.headYaw = f64(this.headYaw);
       const c = new Int32Array(cap * CONTACT_MAX); c.set(this.contactIds); this.contactIds = c;
     }
   }
 
   /**
    * Turns the body of every walker queued by `step` this step toward its velocity, at the bounded
-   * turn rate, in the order they walked. A loop of its own so that the deterministic datan2 is
+   * turn rate, in the order they walked. The goal yaw is the velocity's direction, recomputed
+   * only when it moved by more than HEADING_TOLERANCE (the kept yaw is within that of the true
+   * one, whoever held the slot before). A loop of its own so that the deterministic datan2 is
    * inlined here (inside `step` V8 would box its numbers, an allocation per walker).
    */
   turnQueued(world: World): void {
     const tu = this.turn, slots = this.turnSlots;
+    const hx = this.headX, hy = this.headY, hyaw = this.headYaw, tol2 = HEADING_TOLERANCE * HEADING_TOLERANCE;
     tu[1] = this.turnRate * this.dt;
     for (let k = 0; k < this.turnCount; k++) {
       const i = slots[k]!;
-      tu[0] = datan2(world.velY[i]!, world.velX[i]!);
+      const vx = world.velX[i]!, vy = world.velY[i]!, ux = hx[i]!, uy = hy[i]!;
+      // Same side and sin(angle) = cross / |v| within the tolerance (squared, no root).
+      const cross = ux * vy - uy * vx, v2 = vx * vx + vy * vy;
+      if (ux * vx + uy * vy > 0 && cross * cross <= tol2 * v2) tu[0] = hyaw[i]!;
+      else {
+        const yaw = datan2(vy, vx), inv = 1 / Math.sqrt(v2);
+        hx[i] = vx * inv; hy[i] = vy * inv; hyaw[i] = yaw;
+        tu[0] = yaw;
+      }
       turnToward(world, i, tu);
     }
     this.turnCount = 0;

@@ -78,6 +78,12 @@ export class CrowdAgents {
   pathFlags = new Uint8Array(0);
   pathLen = new Uint8Array(0);
   pathIdx = new Uint8Array(0);
+  /**
+   * Version of the path of a slot: bumped by `reset` and `pushPoint`, so that a change of path
+   * (or of `lat`, which is only ever set together with a new path) shows in it. Steering keys its
+   * cache of the current target on it and `pathIdx`; code that changes a path otherwise must bump it.
+   */
+  pathVer = new Int32Array(0);
   /** Lateral offset from the route's centre line, metres (positive to the left of travel). */
   lat = new Float64Array(0);
   /** Extra clearance this person keeps from others beyond contact, metres. */
@@ -117,6 +123,7 @@ export class CrowdAgents {
     this.pathX = f64(this.pathX, MAX_PATH_POINTS); this.pathY = f64(this.pathY, MAX_PATH_POINTS);
     this.pathFlags = u8(this.pathFlags, MAX_PATH_POINTS);
     this.pathLen = u8(this.pathLen); this.pathIdx = u8(this.pathIdx);
+    const pv = new Int32Array(cap); pv.set(this.pathVer); this.pathVer = pv;
     this.lat = f64(this.lat); this.comfort = f64(this.comfort); this.waitUntil = f64(this.waitUntil); this.restYaw = f64(this.restYaw);
     this.speed = f64(this.speed);
     this.busState = u8(this.busState); this.busTimer = f64(this.busTimer); this.door = f64(this.door);
@@ -135,7 +142,7 @@ export class CrowdAgents {
     this.posture[slot] = role === Role.walker ? Posture.walk : Posture.stand;
     this.group[slot] = Group.ambient; this.line[slot] = -1;
     this.flow[slot] = -1; this.spot[slot] = -1; this.carry[slot] = -1;
-    this.pathLen[slot] = 0; this.pathIdx[slot] = 0;
+    this.pathLen[slot] = 0; this.pathIdx[slot] = 0; this.pathVer[slot] = (this.pathVer[slot]! + 1) | 0;
     this.lat[slot] = 0; this.comfort[slot] = 0; this.waitUntil[slot] = 0; this.restYaw[slot] = 0;
     this.speed[slot] = 0; this.busState[slot] = 0; this.busTimer[slot] = 0; this.door[slot] = 0; this.alightLeft[slot] = 0;
   }
@@ -147,5 +154,6 @@ export class CrowdAgents {
     const k = slot * MAX_PATH_POINTS + n;
     this.pathX[k] = x; this.pathY[k] = y; this.pathFlags[k] = flags;
     this.pathLen[slot] = n + 1;
+    this.pathVer[slot] = (this.pathVer[slot]! + 1) | 0;
   }
 }

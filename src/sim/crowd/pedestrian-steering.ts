@@ -94,6 +94,17 @@ export class PedestrianSteering {
   /** Per slot: contact list (CONTACT_MAX slots from slot * CONTACT_MAX, ascending) and its length (-1: too many, query every step). */
   private contactIds = new Int32Array(0);
   private contactCount = new Int32Array(0);
+  /**
+   * Per slot: the current target as currentTarget writes it (tile point, segment direction, flags)
+   * and its key (pathVer * MAX_PATH_POINTS + pathIdx; -1: none). Recomputed only when the key
+   * changes: the path arrays are the widest per-walker data a step would otherwise read.
+   */
+  private tgtKey = new Int32Array(0);
+  private tgtX = new Float64Array(0);
+  private tgtY = new Float64Array(0);
+  private tgtUx = new Float64Array(0);
+  private tgtUy = new Float64Array(0);
+  private tgtFlags = new Uint8Array(0);
   /** Per slot: unit walking direction of the last goal yaw computed (0, 0: none) and that yaw, radians. */
   private headX = new Float64Array(0);
   private headY = new Float64Array(0);
@@ -141,7 +152,7 @@ export class PedestrianSteering {
     const nCross = L.crossXMin.length;
 
     // Path following, with the wait at the kerb.
-    let flags = currentTarget(agents, i, tg);
+    let flags = this.targetOf(agents, i);
     let hold = false;
     tg[4] = lx; tg[5] = ly;
     while (reachedTarget(tg, flags)) {
@@ -154,7 +165,7 @@ export class PedestrianSteering {
         if (c >= 0) crossingBusy[t * nCross + c] = 1;
       }
       agents.pathIdx[i] = k + 1;
-      flags = currentTarget(agents, i, tg);
+      flags = this.targetOf(agents, i);
     }
 
     const pref = world.prefSpeed[i]!;
@@ -232,6 +243,23 @@ export class PedestrianSteering {
   }
 
   /**
+   * currentTarget of walker `i` into this.target[0..3] (returns the point's flags), from the
+   * per-slot cache while the path and the index into it are unchanged.
+   */
+  private targetOf(agents: CrowdAgents, i: number): number {
+    const tg = this.target;
+    const key = agents.pathVer[i]! * MAX_PATH_POINTS + agents.pathIdx[i]!;
+    if (this.tgtKey[i] === key) {
+      tg[0] = this.tgtX[i]!; tg[1] = this.tgtY[i]!; tg[2] = this.tgtUx[i]!; tg[3] = this.tgtUy[i]!;
+      return this.tgtFlags[i]!;
+    }
+    const f = currentTarget(agents, i, tg);
+    this.tgtKey[i] = key;
+    this.tgtX[i] = tg[0]!; this.tgtY[i] = tg[1]!; this.tgtUx[i] = tg[2]!; this.tgtUy[i] = tg[3]!; this.tgtFlags[i] = f;
+    return f;
+  }
+
+  /**
    * Keeps as the contact list of `i` the neighbours of its fresh query (this.nb, ascending) within
    * contactM of it now; -1 if more than CONTACT_MAX.
    */
@@ -275,6 +303,9 @@ export class PedestrianSteering {
       this.avoidX = f64(this.avoidX); this.avoidY = f64(this.avoidY);
       this.avoidStep = i32(this.avoidStep, NEVER); this.avoidUid = i32(this.avoidUid, -1);
       this.contactCount = i32(this.contactCount, 0);
+      this.tgtKey = i32(this.tgtKey, -1);
+      this.tgtX = f64(this.tgtX); this.tgtY = f64(this.tgtY); this.tgtUx = f64(this.tgtUx); this.tgtUy = f64(this.tgtUy);
+      const tf = new Uint8Array(cap); tf.set(this.tgtFlags); this.tgtFlags = tf;
       this.headX = f64(this.headX); this.headY = f64(this.headY); this.headYaw = f64(this.headYaw);
       const c = new Int32Array(cap * CONTACT_MAX); c.set(this.contactIds); this.contactIds = c;
     }

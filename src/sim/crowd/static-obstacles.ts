@@ -20,6 +20,9 @@ export class StaticObstacles {
   radius: Float64Array;
   /** Radius of a disc around the centre holding the whole obstacle, metres (a cheap first test). */
   bound: Float64Array;
+  /** Half-extents along x and y of the obstacle's axis-aligned bounds, metres (the other cheap test). */
+  extX: Float64Array;
+  extY: Float64Array;
   /** Bucket grid: cell edge (m), origin, size, and the obstacles overlapping each cell (CSR). */
   readonly cellM = 1;
   minX = 0;
@@ -56,12 +59,15 @@ export class StaticObstacles {
     this.cos = new Float64Array(n); this.sin = new Float64Array(n);
     this.halfL = new Float64Array(n); this.halfW = new Float64Array(n); this.radius = new Float64Array(n);
     this.bound = new Float64Array(n);
+    this.extX = new Float64Array(n); this.extY = new Float64Array(n);
     list.forEach((o, i) => {
       this.cx[i] = o.x; this.cy[i] = o.y;
       this.cos[i] = dcos(o.yaw); this.sin[i] = dsin(o.yaw);
       this.halfL[i] = o.l / 2; this.halfW[i] = o.w / 2;
       this.radius[i] = o.round ? o.l / 2 : 0;
       this.bound[i] = o.round ? o.l / 2 : Math.sqrt(o.l * o.l + o.w * o.w) / 2;
+      this.extX[i] = o.round ? o.l / 2 : Math.abs(this.cos[i]!) * o.l / 2 + Math.abs(this.sin[i]!) * o.w / 2;
+      this.extY[i] = o.round ? o.l / 2 : Math.abs(this.sin[i]!) * o.l / 2 + Math.abs(this.cos[i]!) * o.w / 2;
     });
     const g = scene.layout.ground;
     this.minX = g.xMin - reachM;
@@ -81,8 +87,7 @@ export class StaticObstacles {
     for (let c = 0; c < cells; c++) buckets.push([]);
     for (let i = 0; i < this.count; i++) {
       // Axis-aligned bounds of the (rotated) obstacle, grown by the reach.
-      const ex = this.radius[i]! > 0 ? this.radius[i]! : Math.abs(this.cos[i]!) * this.halfL[i]! + Math.abs(this.sin[i]!) * this.halfW[i]!;
-      const ey = this.radius[i]! > 0 ? this.radius[i]! : Math.abs(this.sin[i]!) * this.halfL[i]! + Math.abs(this.cos[i]!) * this.halfW[i]!;
+      const ex = this.extX[i]!, ey = this.extY[i]!;
       const c0 = this.colOf(this.cx[i]! - ex - reachM), c1 = this.colOf(this.cx[i]! + ex + reachM);
       const r0 = this.rowOf(this.cy[i]! - ey - reachM), r1 = this.rowOf(this.cy[i]! + ey + reachM);
       for (let r = r0; r <= r1; r++) for (let c = c0; c <= c1; c++) buckets[r * this.cols + c]!.push(i);
@@ -153,12 +158,15 @@ export class StaticObstacles {
 
   /**
    * True if tile point (q[0], q[1]) is certainly farther than q[5] metres from obstacle `i`'s
-   * surface (by its bounding disc, with a hair of slack so that rounding never skips one that
-   * `nearest` would put within that clearance). Lets callers skip `nearest` for most obstacles.
+   * surface (by its axis-aligned bounds, then its bounding disc, with a hair of slack so that
+   * rounding never skips one that `nearest` would put within that clearance). Lets callers skip
+   * `nearest` for most obstacles (the bounds are the tight test for the long boxes along a street).
    */
   farFrom(i: number, q: Float64Array): boolean {
     const dx = q[0]! - this.cx[i]!, dy = q[1]! - this.cy[i]!;
-    const b = this.bound[i]! + q[5]! + 1e-6;
+    const c = q[5]! + 1e-6;
+    if ((dx < 0 ? -dx : dx) - this.extX[i]! > c || (dy < 0 ? -dy : dy) - this.extY[i]! > c) return true;
+    const b = this.bound[i]! + c;
     return dx * dx + dy * dy > b * b;
   }
 

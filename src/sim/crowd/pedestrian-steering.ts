@@ -333,7 +333,8 @@ export class PedestrianSteering {
         hx[i] = vx * inv; hy[i] = vy * inv; hyaw[i] = yaw;
         tu[0] = yaw;
       }
-      turnToward(world, i, tu);
+      // Already facing the goal exactly: turnToward would leave the yaw as it is.
+      if (tu[0] !== world.bodyYaw[i]) turnToward(world, i, tu);
     }
     this.turnCount = 0;
   }

@@ -14,7 +14,7 @@ import { dcos, DEG, datan2, dsin } from '../math/det-math';
 import { uniform, type Rng } from '../random/rng-streams';
 import type { SimContext, SimSystem } from '../sim-context';
 import { NeighbourBuffer } from '../spatial/neighbour-index';
-import { ENTITY_KINDS, Gender } from '../world/entity-kind';
+import { ENTITY_KINDS, Gender, Kind } from '../world/entity-kind';
 import { Flag, GAZE_MODE_NAMES, GazeMode, type World } from '../world/world';
 import { DecisionLog } from './decision-log';
 import type { GazeInspection } from './gaze-inspection';
@@ -23,6 +23,9 @@ import type { GazeInspection } from './gaze-inspection';
 // (which tsx, used by the CLI, compiles to getters).
 const FL = { ...Flag };
 const GM = { ...GazeMode };
+const PERSON = Kind.person;
+/** Live and perceivable iff (flags & PERCEIVABLE_MASK) === Flag.active. */
+const PERCEIVABLE_MASK = Flag.active | Flag.unperceivable;
 
 /** Agent roles: a subject (events, exposure) or an ambient person (config.crowd.ambientGaze 'model': no events). */
 const Role = { none: 0, subject: 1, ambient: 2 } as const;
@@ -40,8 +43,10 @@ const NO_TYPE = 255;
  * choice probability (profile biases, memory excluded), look at it with its look probability and
  * a drawn duration, else fall back to a relative direction. During a gaze, watchfulness may cut it
  * for a newcomer, but never before the gaze's type minimum duration. Every step: a gaze whose
- * duration elapsed ends (at its planned end time) and the next gaze is decided at once from a fresh
- * perception, so that a subject's gaze time has no gaps; the gaze point is refreshed so that moving
+ * duration elapsed ends (at its planned end time) and the next gaze is decided at once, so that a
+ * subject's gaze time has no gaps, from the last tick's perception (perception is updated at the
+ * behaviour's frequency, as in CADIA Populus, paper footnote 4: the entities perceived then that
+ * still exist, re-classified from their current positions); the gaze point is refreshed so that moving
  * targets are tracked. A target that leaves the perception range keeps being tracked until the
  * gaze's planned end (people keep looking at a passing car); a target that despawns leaves the
  * gaze on its last known point until the planned end. So every model gaze lasts within its type's
@@ -114,6 +119,8 @@ export class IdleGazeSystem implements SimSystem {
   private readonly neighbours = new NeighbourBuffer(256);
   private readonly set = new PerceivedSet(64);
   private readonly choice = emptyChoice();
+  /** Scratch for the uids an agent remembers (GazeMemory.liveUids), grown with the memory capacity. */
+  private liveUids = new Int32Array(16);
   private readonly skewed = new SkewedRng();
 
   constructor(ctx: SimContext) {
@@ -158,6 +165,7 @@ export class IdleGazeSystem implements SimSystem {
     this.intervalS = 1 / sit.updateHz;
     this.profiles = choiceProfiles(cfg.profiles);
     if (cfg.memory.capacity !== this.memory.capacity) this.memory = new GazeMemory(cfg.memory.capacity);
+    if (this.liveUids.length < cfg.memory.capacity) this.liveUids = new Int32Array(cfg.memory.capacity);
     this.memorySpanS = cfg.memory.spanS;
     this.ownObjectsExempt = cfg.memory.ownObjectsExempt;
     this.watch = cfg.watchfulness;
@@ -307,8 +315,10 @@ export class IdleGazeSystem implements SimSystem {
       this.nextTick[s] = next;
       this.tick(ctx, s);
     } else if (ended) {
-      // The next gaze follows at once (no gap in the subject's gaze time), from a fresh perception.
-      this.perceiveInto(ctx, s, this.set, this.neighbours);
+      // The next gaze follows at once (no gap in the subject's gaze time), decided on the last
+      // tick's perception: the behaviour updates its perception at its own frequency (paper,
+      // Section 4 and its footnote 4), so no new query here; see perceiveLast.
+      this.perceiveLast(ctx, s, this.set, this.neighbours);
       this.decide(ctx, s);
     }
     this.refreshPoint(w, s);
@@ -337,25 +347,104 @@ export class IdleGazeSystem implements SimSystem {
     const w = ctx.world;
     ctx.index.query(w, w.posX[s]!, w.posY[s]!, this.perception.social.rangeM, s, buf);
     perceive(w, s, buf, this.perception, set);
+    this.classify(ctx, s, set);
+  }
+
+  /**
+   * The perception of the last tick, brought up to date without a new neighbour query: the
+   * entities perceived at that tick (`prev`, ascending slots) that still exist (same uid, live,
+   * perceivable) are classified again from their current positions and the subject's current
+   * facing (zone, area, view, distance, closing speed), so entities that left the range drop
+   * out; entities that came into view since then are seen from the next tick on. No random draw.
+   */
+  private perceiveLast(ctx: SimContext, s: number, set: PerceivedSet, buf: NeighbourBuffer): void {
+    const w = ctx.world;
+    const flags = w.flags;
+    const uid = w.uid;
+    const prev = this.prev[s]!;
+    const n = this.prevCount[s]!;
+    buf.clear();
+    for (let j = 0; j < n; j++) {
+      const e = prev[2 * j]!;
+      if (e < w.count && uid[e] === prev[2 * j + 1] && (flags[e]! & PERCEIVABLE_MASK) === FL.active) buf.push(e);
+    }
+    perceive(w, s, buf, this.perception, set);
+    this.classify(ctx, s, set);
+  }
+
+  /**
+   * The potential targets of the perceived set, the decision-table type of every entry, and which
+   * potential targets are eligible (not remembered, own objects exempt if so configured).
+   */
+  private classify(ctx: SimContext, s: number, set: PerceivedSet): void {
+    const w = ctx.world;
     selectPotentialTargets(set, this.perception.approachSpeedMps);
     const g = w.gender[s]!;
+    const table = this.table;
+    const waiting = table.waiting;
+    const kindType = table.walkingTypeOfKind;
+    const gender = w.gender;
+    const owner = w.owner;
+    const exempt = this.ownObjectsExempt;
+    // The uids remembered now (a few): each potential target is compared with them only.
+    const live = this.liveUids;
+    const nLive = this.memory.liveUids(s, ctx.time, live);
+    const slot = set.slot;
+    const kind = set.kind;
+    const zone = set.zone;
+    const uid = set.uid;
+    const type = set.type;
+    const potential = set.potential;
+    const eligible = set.eligible;
     for (let i = 0; i < set.count; i++) {
-      const e = set.slot[i]!;
-      set.type[i] = this.table.typeOf(set.zone[i]!, set.kind[i]!, w.gender[e]!, g);
-      const remembered = !(this.ownObjectsExempt && w.owner[e] === s) && this.memory.has(s, set.uid[i]!, ctx.time);
-      set.eligible[i] = set.potential[i] === 1 && !remembered ? 1 : 0;
+      const e = slot[i]!;
+      const k = kind[i]!;
+      // DecisionTable.typeOf, written out: waiting zone x person; walking by kind, people by gender.
+      type[i] = waiting ? zone[i]! * 2 + (k === PERSON ? 1 : 0) : k === PERSON ? (gender[e] === g ? 0 : 1) : kindType[k]!;
+      // Only potential targets can be eligible, so only they are looked up in memory.
+      if (potential[i] !== 1) continue;
+      let remembered = false;
+      if (nLive > 0 && !(exempt && owner[e] === s)) {
+        const u = uid[i]!;
+        for (let j = 0; j < nLive; j++) if (live[j] === u) remembered = true;
+      }
+      eligible[i] = remembered ? 0 : 1;
     }
   }
 
+  /**
+   * One behaviour tick: a fresh perception, watchfulness during a gaze, a decision without one,
+   * and the perceived entities kept for the next tick. The classification (potential targets,
+   * types, memory) is only computed when something reads it: during a gaze that watchfulness may
+   * not cut yet (its type minimum not reached, or watchfulness off), the tick only keeps what it
+   * perceived.
+   */
   private tick(ctx: SimContext, s: number): void {
     const set = this.set;
-    this.perceiveInto(ctx, s, set, this.neighbours);
-    if (this.behaviour === 'model' && this.open[s] === 1) this.watchTick(ctx, s);
-    else if (this.behaviour === 'random' && this.open[s] === 1 && ctx.world.gazeMode[s] === GM.entity && set.indexOf(this.tgtSlot[s]!, this.tgtUid[s]!) < 0) {
+    const w = ctx.world;
+    ctx.index.query(w, w.posX[s]!, w.posY[s]!, this.perception.social.rangeM, s, this.neighbours);
+    perceive(w, s, this.neighbours, this.perception, set);
+    let classified = false;
+    if (this.behaviour === 'model' && this.open[s] === 1) {
+      if (this.watchMayCut(ctx, s)) {
+        this.classify(ctx, s, set);
+        classified = true;
+        this.watchTick(ctx, s);
+      }
+    } else if (this.behaviour === 'random' && this.open[s] === 1 && w.gazeMode[s] === GM.entity && set.indexOf(this.tgtSlot[s]!, this.tgtUid[s]!) < 0) {
       this.endGaze(ctx, s, 'lost', ctx.time);
     }
-    if (this.open[s] === 0) this.decide(ctx, s);
+    if (this.open[s] === 0) {
+      if (!classified) this.classify(ctx, s, set);
+      this.decide(ctx, s);
+    }
     this.storePerceived(s);
+  }
+
+  /** Whether watchfulness may cut the open gaze of `s` now (enabled, some criterion on, past the type minimum). */
+  private watchMayCut(ctx: SimContext, s: number): boolean {
+    const wc = this.watch;
+    return wc.enabled && (wc.higherArea || wc.closerZone) && !(ctx.time < this.minEnd[s]! - 1e-9);
   }
 
   /** A new gaze from the current PerceivedSet, by the configured behaviour (nothing for 'none'). */

@@ -78,6 +78,12 @@ export class CrowdAgents {
   pathFlags = new Uint8Array(0);
   pathLen = new Uint8Array(0);
   pathIdx = new Uint8Array(0);
+  /**
+   * Version of the path of a slot: bumped by `reset` and `pushPoint`, so that a change of path
+   * (or of `lat`, which is only ever set together with a new path) shows in it. Steering keys its
+   * cache of the current target on it and `pathIdx`; code that changes a path otherwise must bump it.
+   */
+  pathVer = new Int32Array(0);
   /** Lateral offset from the route's centre line, metres (positive to the left of travel). */
   lat = new Float64Array(0);
   /** Extra clearance this person keeps from others beyond contact, metres. */
@@ -94,6 +100,15 @@ export class CrowdAgents {
   door = new Float64Array(0);
   /** People still to step off this bus. */
   alightLeft = new Int32Array(0);
+  /**
+   * Memo of the deterministic cos and sin of a body yaw (radians) by slot: trigCos[i], trigSin[i]
+   * are dcos and dsin of trigYaw[i] (NaN: none yet). The loops that place gaze points and carried
+   * objects read the yaw of everyone every step, and a standing or straight-walking person's yaw
+   * stays the same from step to step; keyed by the value, so it is right whoever holds the slot.
+   */
+  trigYaw = new Float64Array(0);
+  trigCos = new Float64Array(0);
+  trigSin = new Float64Array(0);
 
   grow(n: number): void {
     if (n <= this.capacity) return;
@@ -108,10 +123,13 @@ export class CrowdAgents {
     this.pathX = f64(this.pathX, MAX_PATH_POINTS); this.pathY = f64(this.pathY, MAX_PATH_POINTS);
     this.pathFlags = u8(this.pathFlags, MAX_PATH_POINTS);
     this.pathLen = u8(this.pathLen); this.pathIdx = u8(this.pathIdx);
+    const pv = new Int32Array(cap); pv.set(this.pathVer); this.pathVer = pv;
     this.lat = f64(this.lat); this.comfort = f64(this.comfort); this.waitUntil = f64(this.waitUntil); this.restYaw = f64(this.restYaw);
     this.speed = f64(this.speed);
     this.busState = u8(this.busState); this.busTimer = f64(this.busTimer); this.door = f64(this.door);
     this.alightLeft = i32(this.alightLeft);
+    const ty = new Float64Array(cap).fill(NaN); ty.set(this.trigYaw); this.trigYaw = ty;
+    this.trigCos = f64(this.trigCos); this.trigSin = f64(this.trigSin);
     this.capacity = cap;
   }
 
@@ -124,7 +142,7 @@ export class CrowdAgents {
     this.posture[slot] = role === Role.walker ? Posture.walk : Posture.stand;
     this.group[slot] = Group.ambient; this.line[slot] = -1;
     this.flow[slot] = -1; this.spot[slot] = -1; this.carry[slot] = -1;
-    this.pathLen[slot] = 0; this.pathIdx[slot] = 0;
+    this.pathLen[slot] = 0; this.pathIdx[slot] = 0; this.pathVer[slot] = (this.pathVer[slot]! + 1) | 0;
     this.lat[slot] = 0; this.comfort[slot] = 0; this.waitUntil[slot] = 0; this.restYaw[slot] = 0;
     this.speed[slot] = 0; this.busState[slot] = 0; this.busTimer[slot] = 0; this.door[slot] = 0; this.alightLeft[slot] = 0;
   }
@@ -136,5 +154,6 @@ export class CrowdAgents {
     const k = slot * MAX_PATH_POINTS + n;
     this.pathX[k] = x; this.pathY[k] = y; this.pathFlags[k] = flags;
     this.pathLen[slot] = n + 1;
+    this.pathVer[slot] = (this.pathVer[slot]! + 1) | 0;
   }
 }

@@ -55,6 +55,22 @@ export class GazeMemory {
     this.head[slot] = (h + 1) % this.capacity;
   }
 
+  /**
+   * Writes the uids `slot` remembers at time `nowS` into `out` (which must hold `capacity`
+   * entries) and returns how many: `has(slot, uid, nowS)` is true exactly for these uids, so a
+   * caller testing many uids compares against this short list instead.
+   */
+  liveUids(slot: number, nowS: number, out: Int32Array): number {
+    if (slot >= this.slots) return 0;
+    const b = slot * this.capacity;
+    let n = 0;
+    for (let i = 0; i < this.capacity; i++) {
+      const u = this.uids[b + i]!;
+      if (u !== 0 && this.until[b + i]! > nowS) out[n++] = u;
+    }
+    return n;
+  }
+
   /** True if `uid` is remembered by `slot` at time `nowS`. */
   has(slot: number, uid: number, nowS: number): boolean {
     if (slot >= this.slots) return false;

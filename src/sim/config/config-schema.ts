@@ -122,6 +122,9 @@ export const simConfigSchema = z
         extrovertShare: prob,
         shortGlancerShare: prob,
         femaleShare: prob,
+        assignment: z
+          .enum(['stratified', 'independent'])
+          .describe('How subjects get their personality and glance style: stratified over the subject ordinals (the shares met as exactly as the subject count allows) or an independent draw per subject'),
         personality: z
           .object({
             extrovert: z.object({ personLookScale: z.number().min(0).max(10), personChoiceScale: z.number().min(0).max(10) }).strict(),

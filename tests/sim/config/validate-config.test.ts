@@ -24,6 +24,14 @@ describe('configuration validation', () => {
     expect(issues[0]!.message).toMatch(/1/);
   });
 
+  it('refuses an unknown profiles.assignment, naming the field and the choices', () => {
+    const issues = issuesWith((c) => { (c.profiles as Record<string, unknown>).assignment = 'balanced'; });
+    expect(issues.map((i) => i.path)).toEqual(['profiles.assignment']);
+    expect(issues[0]!.message).toContain('profiles.assignment');
+    expect(issues[0]!.message).toContain('"balanced"');
+    expect(issues[0]!.message).toContain('stratified');
+  });
+
   it('refuses a negative probability', () => {
     const issues = issuesWith((c) => { c.waiting.table.social.person.choice = -0.1; });
     expect(issues.map((i) => i.path)).toEqual(['waiting.table.social.person.choice']);

@@ -92,7 +92,14 @@ async function main(argv: string[]): Promise<number> {
     out = new AtomicFile(join(root, 'data', 'calibrated', `${scene}.json`));
     const file0 = out;
     for (const sig of ['SIGINT', 'SIGTERM'] as const) process.once(sig, () => { file0.abort(); process.exit(130); });
-    const base = configWith({ scene, ...(subjects !== undefined ? { crowd: { subjects } } : {}) });
+    // The other scene's calibrated values are part of every run: the street's fit also sets the
+    // watchfulness (minGazeS, interruptProbability), which the bus stop shares, and the defaults the
+    // app and `npm run sim` run with are both files together (calibratedPreset). Without them the
+    // bus stop would be fitted under other watchfulness than it is run with. So calibrate the
+    // street first, then the bus stop.
+    let others: Record<string, unknown> = {};
+    for (const other of ['street', 'busstop']) if (other !== scene) others = mergeConfig(others, calibratedDefaults(other)) as Record<string, unknown>;
+    const base = configWith(mergeConfig(others, { scene, ...(subjects !== undefined ? { crowd: { subjects } } : {}) }));
     const warm = o.start === 'calibrated';
     let cfg: SimConfig = warm ? (mergeConfig(base, calibratedDefaults(scene)) as SimConfig) : scene === 'street' ? streetStart(base) : busstopStart(base);
     pool = new MeasurePool(workers);

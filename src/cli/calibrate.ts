@@ -64,6 +64,8 @@ function summarise(scene: string, ms: RunMeasure[]): Fit {
   const t1 = poolTable1(ms.map((m) => m.table1), 30 * ms.length);
   return {
     distance: r6(busstopDistance(t1)),
+    shares: Object.fromEntries(t1.cells.filter((c) => c.share !== null && c.exposureS >= t1.minExposureS).map((c) => [`${c.zone}.${c.type}`, r6(c.share!)])),
+    meanDurationRelDiff: Object.fromEntries(t1.cells.filter((c) => c.paperAvgS !== null && c.exposureS >= t1.minExposureS).map((c) => [`${c.zone}.${c.type}`, c.meanDurationRelDiff === null ? null : r6(c.meanDurationRelDiff)])),
     cellsWithin5pp: `${t1.withinShare}/${t1.qualifying}`,
     maxShareDiffPp: t1.maxShareDiff === null ? null : r6(t1.maxShareDiff * 100),
     weightedShareDiffPp: t1.weightedShareDiff === null ? null : r6(t1.weightedShareDiff * 100),

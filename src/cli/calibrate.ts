@@ -64,6 +64,8 @@ function summarise(scene: string, ms: RunMeasure[]): Fit {
   const t1 = poolTable1(ms.map((m) => m.table1), 30 * ms.length);
   return {
     distance: r6(busstopDistance(t1)),
+    shares: Object.fromEntries(t1.cells.filter((c) => c.share !== null && c.exposureS >= t1.minExposureS).map((c) => [`${c.zone}.${c.type}`, r6(c.share!)])),
+    meanDurationRelDiff: Object.fromEntries(t1.cells.filter((c) => c.paperAvgS !== null && c.exposureS >= t1.minExposureS).map((c) => [`${c.zone}.${c.type}`, c.meanDurationRelDiff === null ? null : r6(c.meanDurationRelDiff)])),
     cellsWithin5pp: `${t1.withinShare}/${t1.qualifying}`,
     maxShareDiffPp: t1.maxShareDiff === null ? null : r6(t1.maxShareDiff * 100),
     weightedShareDiffPp: t1.weightedShareDiff === null ? null : r6(t1.weightedShareDiff * 100),
@@ -92,7 +94,14 @@ async function main(argv: string[]): Promise<number> {
     out = new AtomicFile(join(root, 'data', 'calibrated', `${scene}.json`));
     const file0 = out;
     for (const sig of ['SIGINT', 'SIGTERM'] as const) process.once(sig, () => { file0.abort(); process.exit(130); });
-    const base = configWith({ scene, ...(subjects !== undefined ? { crowd: { subjects } } : {}) });
+    // The other scene's calibrated values are part of every run: the street's fit also sets the
+    // watchfulness (minGazeS, interruptProbability), which the bus stop shares, and the defaults the
+    // app and `npm run sim` run with are both files together (calibratedPreset). Without them the
+    // bus stop would be fitted under other watchfulness than it is run with. So calibrate the
+    // street first, then the bus stop.
+    let others: Record<string, unknown> = {};
+    for (const other of ['street', 'busstop']) if (other !== scene) others = mergeConfig(others, calibratedDefaults(other)) as Record<string, unknown>;
+    const base = configWith(mergeConfig(others, { scene, ...(subjects !== undefined ? { crowd: { subjects } } : {}) }));
     const warm = o.start === 'calibrated';
     let cfg: SimConfig = warm ? (mergeConfig(base, calibratedDefaults(scene)) as SimConfig) : scene === 'street' ? streetStart(base) : busstopStart(base);
     pool = new MeasurePool(workers);

@@ -5,7 +5,6 @@ import type { GazeInspection } from '../sim/behaviour/gaze-inspection';
 import type { SceneDefinition } from '../sim/scene/scene-schema';
 import { getScene, sceneNames } from '../sim/scene/scene-registry';
 import { Simulation } from '../sim/simulation';
-import { UniformGrid } from '../sim/spatial/uniform-grid';
 import { Flag } from '../sim/world/world';
 import { GazeReasonTracker } from '../render/gaze-reason-tracker';
 import { DEFAULT_LIMITS, FixedStepClock } from './fixed-step-clock';
@@ -147,7 +146,7 @@ export class AppController {
   restart(config: SimConfig = this.sim.config): void {
     const cfg = parseConfig(config);
     const scene = getScene(cfg.scene);
-    const sim = new Simulation(cfg, scene, { index: new UniformGrid(), guardSteps: true });
+    const sim = new Simulation(cfg, scene, { guardSteps: true });
     this.unsubscribeSim?.();
     this.trace.detach();
     this.sim = sim;

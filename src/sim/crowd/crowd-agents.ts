@@ -54,6 +54,9 @@ export const MAX_PATH_POINTS = 8;
  * whose world uid differs is stale (the slot was reused) and is treated as unmanaged.
  * Paths are stored per agent in tile coordinates (metres): up to MAX_PATH_POINTS points.
  */
+/** Memo key of an empty trig memo slot (radians; far outside the wrapped range [-pi, pi]). */
+export const TRIG_UNSET = 1e30;
+
 export class CrowdAgents {
   capacity = 0;
   uid = new Int32Array(0);
@@ -102,7 +105,8 @@ export class CrowdAgents {
   alightLeft = new Int32Array(0);
   /**
    * Memo of the deterministic cos and sin of a body yaw (radians) by slot: trigCos[i], trigSin[i]
-   * are dcos and dsin of trigYaw[i] (NaN: none yet). The loops that place gaze points and carried
+   * are dcos and dsin of trigYaw[i] (TRIG_UNSET, a finite value no wrapped yaw takes: none yet;
+   * finite so that the state scanner's no-NaN rule holds). The loops that place gaze points and carried
    * objects read the yaw of everyone every step, and a standing or straight-walking person's yaw
    * stays the same from step to step; keyed by the value, so it is right whoever holds the slot.
    */
@@ -128,7 +132,7 @@ export class CrowdAgents {
     this.speed = f64(this.speed);
     this.busState = u8(this.busState); this.busTimer = f64(this.busTimer); this.door = f64(this.door);
     this.alightLeft = i32(this.alightLeft);
-    const ty = new Float64Array(cap).fill(NaN); ty.set(this.trigYaw); this.trigYaw = ty;
+    const ty = new Float64Array(cap).fill(TRIG_UNSET); ty.set(this.trigYaw); this.trigYaw = ty;
     this.trigCos = f64(this.trigCos); this.trigSin = f64(this.trigSin);
     this.capacity = cap;
   }

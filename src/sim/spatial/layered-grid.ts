@@ -30,6 +30,11 @@ const SKIP_MASK = Flag.active | Flag.unperceivable;
 const MAX_INVALIDATIONS = 3;
 /** Queries in a row with one other radius after which the candidate lists are rebuilt for it. */
 const SWITCH_AFTER = 256;
+/**
+ * Radius key of "no lists built / no radius pending" (metres): finite, so that the state scanner's
+ * no-NaN rule holds, and far from any radius a query uses (lists are only used while listOk).
+ */
+const UNSET_RADIUS = -1e30;
 
 /**
  * A neighbour index in two layers, for worlds whose first slots hold static objects (the crowd
@@ -77,8 +82,8 @@ export class LayeredGrid implements NeighbourIndex {
   // Candidate lists of the static layer, for radius listRadius (valid iff listOk).
   private listBuilt = false;
   private listOk = false;
-  private listRadius = NaN;
-  private pendingRadius = NaN;
+  private listRadius = UNSET_RADIUS;
+  private pendingRadius = UNSET_RADIUS;
   private pendingRun = 0;
   /** List cell edge, metres, 1 / it, lower corner and size of the list grid. */
   listCellM = 1;
@@ -157,7 +162,7 @@ export class LayeredGrid implements NeighbourIndex {
     this.indexedStatics = 0;
     this.listBuilt = false;
     this.listOk = false;
-    this.listRadius = NaN;
+    this.listRadius = UNSET_RADIUS;
     this.pendingRun = 0;
   }
 
@@ -194,7 +199,7 @@ export class LayeredGrid implements NeighbourIndex {
     this.statics.rebuildRange(world, 0, k);
     this.listBuilt = false;
     this.listOk = false;
-    this.listRadius = NaN;
+    this.listRadius = UNSET_RADIUS;
     this.pendingRun = 0;
   }
 

@@ -139,6 +139,19 @@ export class TraceRecorder {
     });
   }
 
+  /**
+   * Profiles of subjects still present that have none yet (registered before their behaviour drew
+   * one, and never sampled because tracks are off): looked up from the behaviour by their slot now.
+   */
+  private fillMissingProfiles(): void {
+    const w = this.sim.world;
+    for (let s = 0; s < w.count; s++) {
+      if (!w.isActive(s) || !w.has(s, Flag.subject)) continue;
+      const p = this.people.get(w.uid[s]!);
+      if (p && p.subject && p.profile === null) p.profile = this.profileOf(p.uid, s);
+    }
+  }
+
   private profileOf(uid: number, slot: number): TraceProfile | null {
     return profileFromBehaviour(this.sim.gaze, uid, this.sim.ctx, slot);
   }
@@ -238,6 +251,7 @@ export class TraceRecorder {
     if (this.writer) throw new Error('TraceRecorder is streaming to a sink; use end() instead of toTrace()');
     const cfg = this.sim.config;
     const gazes = [...this.gazes, ...this.openGazeRecords()].sort((a, b) => a.id - b.id);
+    this.fillMissingProfiles();
     const people = [...this.people.values()].sort((a, b) => a.uid - b.uid).map((p) => ({ ...p }));
     const uids = [...this.tracks.keys()].sort((a, b) => a - b);
     const subjects = uids.map((u) => {
@@ -270,6 +284,7 @@ export class TraceRecorder {
       this.counts.gazes++;
       this.writer.gaze(g);
     }
+    this.fillMissingProfiles();
     const uids = [...this.people.keys()].sort((a, b) => a - b);
     for (const u of uids) {
       this.writer.person(this.people.get(u)!);

@@ -119,6 +119,19 @@ describe('TraceRecorder', () => {
     expect(t.tracks.sampleHz).toBe(0);
   });
 
+  it('gives a subject still present at the end its profile even without tracks (drawn after it was registered)', () => {
+    const sim = new FakeSim();
+    sim.config.trace.tracks = false;
+    const known = sim.gaze.profileOf;
+    // The behaviour draws the profile at its first update, after the recorder registered the subject.
+    sim.gaze = { profileOf: (uid: number) => (sim.stepIndex > 3 ? known(uid) : null) };
+    const rec = new TraceRecorder(sim);
+    script(sim, rec);
+    const subject = rec.toTrace().people.find((p) => p.subject)!;
+    expect(subject.leftS).toBeNull();
+    expect(subject.profile).toEqual({ personality: 'introvert', glanceStyle: 'long' });
+  });
+
   it('the same script gives the same bytes', () => {
     const a = new FakeSim();
     const ra = new TraceRecorder(a);

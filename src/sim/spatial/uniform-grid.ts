@@ -32,6 +32,11 @@ function growIds(out: NeighbourBuffer, need: number, keep: number): Int32Array {
   return b;
 }
 
+/** Results longer than this are sorted through the bit set (shorter ones by insertion: cheaper). */
+const BITSET_MIN = 12;
+/** Most words of the bit set scanned per slot sorted before the merge sort is used instead. */
+const BITSET_WORDS_PER_ITEM = 16;
+
 /** Fewest cells the grid may always use, whatever the number of entities. */
 const MIN_CELL_BUDGET = 1024;
 
@@ -91,6 +96,8 @@ export class UniformGrid implements NeighbourIndex {
   private oddCount = 0;
   /** Scratch for the merge sort of large results. */
   private scratch = new Int32Array(0);
+  /** Bit set over slots for {@link sortByBits} (all zero between queries); sized at rebuild to the world's capacity. */
+  private bits = new Int32Array(0);
 
   constructor(options: UniformGridOptions = {}) {
     const cell = options.cellSizeM ?? 4;
@@ -123,6 +130,7 @@ export class UniformGrid implements NeighbourIndex {
     const lo = Math.max(0, Math.min(from, n));
     const { flags, posX, posY } = world;
     if (this.slotCell.length < world.capacity) this.slotCell = new Int32Array(world.capacity);
+    if (this.bits.length < (world.capacity >>> 5) + 1) this.bits = new Int32Array((world.capacity >>> 5) + 1);
     const slotCell = this.slotCell;
     slotCell.fill(-1, 0, lo);
     slotCell.fill(-1, n, world.count);
@@ -323,10 +331,56 @@ export class UniformGrid implements NeighbourIndex {
         if (dx * dx + dy * dy <= r2) out.push(s);
       }
     }
-    if (out.count - first > 1) {
-      if (this.scratch.length < out.count) this.scratch = new Int32Array(Math.max(out.count, this.scratch.length * 2));
+    const m = out.count - first;
+    if (m > BITSET_MIN) {
+      if (!this.sortByBits(out.ids, first, out.count)) {
+        if (this.scratch.length < out.count) this.scratch = new Int32Array(Math.max(out.count, this.scratch.length * 2));
+        sortSlotRange(out.ids, first, out.count, this.scratch);
+      }
+    } else if (m > 1) {
       sortSlotRange(out.ids, first, out.count, this.scratch);
     }
+  }
+
+  /**
+   * Sorts the distinct slots ids[from, to) ascending through a bit set over their range: sets a
+   * bit per slot, then reads the words of the range in order, lowest bit first, clearing them
+   * (so the set is all zero again afterwards). A query's result holds every slot at most once
+   * (each indexed slot is in exactly one cell or in the side list), so this is exact; it costs
+   * two linear passes plus a scan of (max - min) / 32 words, against the merge sort's n log n
+   * steps with unpredictable branches. Returns false, changing nothing, when the range is too
+   * sparse for the scan to pay (more than BITSET_WORDS_PER_ITEM words per slot), or the set is
+   * too small for it (only when the world outgrew the last rebuild).
+   */
+  private sortByBits(ids: Int32Array, from: number, to: number): boolean {
+    let min = ids[from]!;
+    let max = min;
+    for (let i = from + 1; i < to; i++) {
+      const v = ids[i]!;
+      if (v < min) min = v;
+      if (v > max) max = v;
+    }
+    const w0 = min >>> 5;
+    const w1 = max >>> 5;
+    const bits = this.bits;
+    if (w1 >= bits.length || w1 - w0 > BITSET_WORDS_PER_ITEM * (to - from) + 16) return false;
+    for (let i = from; i < to; i++) {
+      const v = ids[i]!;
+      bits[v >>> 5]! |= 1 << (v & 31);
+    }
+    let o = from;
+    for (let wi = w0; wi <= w1; wi++) {
+      let word = bits[wi]!;
+      if (word === 0) continue;
+      bits[wi] = 0;
+      const base = wi << 5;
+      while (word !== 0) {
+        const low = word & -word;
+        ids[o++] = base + 31 - Math.clz32(low);
+        word ^= low;
+      }
+    }
+    return true;
   }
 
   private pushOdd(slot: number): void {

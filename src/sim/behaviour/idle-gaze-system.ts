@@ -105,6 +105,16 @@ export class IdleGazeSystem implements SimSystem {
   private expType = new Uint8Array(0);
   /** Random direction relative to the body: cos/sin of yaw, cos/sin of pitch. */
   private rndCy = new Float64Array(0);
+  /**
+   * Body yaw (radians) whose dcos and dsin are in faceCos and faceSin, per slot (NaN: none): the
+   * gaze point is refreshed every step, and a walker's body yaw mostly stays the same from one
+   * step to the next (the crowd leaves it untouched once it faces its goal), so the two
+   * deterministic trig calls are skipped then; same values, since dcos and dsin are pure (zero's
+   * sign included).
+   */
+  private faceYaw = new Float64Array(0);
+  private faceCos = new Float64Array(0);
+  private faceSin = new Float64Array(0);
   private rndSy = new Float64Array(0);
   private rndCp = new Float64Array(0);
   private rndSp = new Float64Array(0);
@@ -222,6 +232,10 @@ export class IdleGazeSystem implements SimSystem {
     this.minEnd = f(this.minEnd);
     this.expType = u(this.expType);
     this.rndCy = f(this.rndCy);
+    this.faceYaw = f(this.faceYaw);
+    this.faceYaw.fill(NaN, this.cap, c);
+    this.faceCos = f(this.faceCos);
+    this.faceSin = f(this.faceSin);
     this.rndSy = f(this.rndSy);
     this.rndCp = f(this.rndCp);
     this.rndSp = f(this.rndSp);
@@ -697,8 +711,15 @@ export class IdleGazeSystem implements SimSystem {
       if (this.open[s] === 1) return;
     }
     const body = w.bodyYaw[s]!;
-    const fx = dcos(body);
-    const fy = dsin(body);
+    const cached = this.faceYaw[s]!;
+    // Equal yaws, and for zero the same sign (dsin(-0) is -0), give the cached values.
+    if (body !== cached || (body === 0 && 1 / body !== 1 / cached)) {
+      this.faceYaw[s] = body;
+      this.faceCos[s] = dcos(body);
+      this.faceSin[s] = dsin(body);
+    }
+    const fx = this.faceCos[s]!;
+    const fy = this.faceSin[s]!;
     let px = x + this.levelM * fx;
     let py = y + this.levelM * fy;
     let ph = eyeH;

@@ -104,6 +104,43 @@ describe('UniformGrid equals the brute-force reference exactly (same slots, same
     expect(expectSameAsReference(pile, new UniformGrid({ cellSizeM: 2 }), [0, 1], rng)).toBeGreaterThan(400 * 400);
   });
 
+  it('sorts results through its bit set (dense slot ranges) and falls back for sparse ones, leaving the set clear', () => {
+    const rng = streams.stream('bitset');
+    // 20,000 slots on a 100 m line: each 4 m cell holds slots from all over the range, so a
+    // result of 15 to 30 spans ~620 words of the set (over the limit: merge sort). Then a
+    // block of 200 consecutive slots on a small square, queried from within: a dense range
+    // (bit set). Queries alternate, so a bit left set by one would show in the next.
+    const world = new World(16);
+    for (let i = 0; i < 20000; i++) {
+      if (i >= 8000 && i < 8200) world.add({ kind: 0, x: 500 + rng.next() * 20, y: 500 + rng.next() * 20 }, 0);
+      else world.add({ kind: 0, x: rng.next() * 100, y: rng.next() * 3 }, 0);
+    }
+    const grid = new UniformGrid({ cellSizeM: 4 });
+    const ref = new BruteForceIndex();
+    grid.rebuild(world);
+    ref.rebuild(world);
+    const a = new NeighbourBuffer(4);
+    const b = new NeighbourBuffer(4);
+    let sparse = 0;
+    let dense = 0;
+    for (let k = 0; k < 200; k++) {
+      const onLine = k % 2 === 0;
+      const x = onLine ? rng.next() * 100 : 500 + rng.next() * 20;
+      const y = onLine ? rng.next() * 3 : 500 + rng.next() * 20;
+      const r = onLine ? 0.28 + rng.next() * 0.08 : 3 + rng.next() * 8;
+      grid.query(world, x, y, r, -1, a);
+      ref.query(world, x, y, r, -1, b);
+      expect(Array.from(a.ids.subarray(0, a.count))).toEqual(Array.from(b.ids.subarray(0, b.count)));
+      if (b.count > 12) {
+        const words = (b.ids[b.count - 1]! >>> 5) - (b.ids[0]! >>> 5);
+        if (words > 16 * b.count + 16) sparse++;
+        else dense++;
+      }
+    }
+    expect(sparse).toBeGreaterThan(10);
+    expect(dense).toBeGreaterThan(10);
+  });
+
   it('at huge, tiny and mixed-scale coordinates (cells grow instead of memory) and at the exact radius', () => {
     const rng = streams.stream('huge');
     const far = makeWorld(rng, 500, (g) => [1e12 + g.next() * 100, -3e11 + g.next() * 100]);

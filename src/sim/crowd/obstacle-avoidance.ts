@@ -15,7 +15,7 @@ export interface ObstacleParams {
 export const AvoidIn = { x: 0, y: 1, vx: 2, vy: 3, gx: 4, gy: 5, r: 6, size: 7 } as const;
 
 /** Slack kept below a reach when deciding that a list holds every obstacle needed, metres (covers rounding). */
-const REACH_SLACK_M = 1e-6;
+export const REACH_SLACK_M = 1e-6;
 /** Larger than any obstacle index: the end marker of a merged list. */
 const NO_OBSTACLE = 0x7fffffff;
 

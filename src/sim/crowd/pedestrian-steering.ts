@@ -5,7 +5,7 @@ import type { World } from '../world/world';
 import { avoidPeople, separateHard, type AvoidanceParams } from './collision-avoidance';
 import { CrowdAgents, MAX_PATH_POINTS, PointFlag, Role } from './crowd-agents';
 import type { CrowdLayout } from './crowd-layout';
-import { AvoidIn, avoidObstacles, pushOutOfObstacles, type ObstacleParams } from './obstacle-avoidance';
+import { AvoidIn, avoidObstacles, pushOutOfObstacles, REACH_SLACK_M, type ObstacleParams } from './obstacle-avoidance';
 import { currentTarget, reachedTarget } from './path-following';
 import type { PeopleGrid } from './people-grid';
 import { StaticObstacles } from './static-obstacles';
@@ -34,6 +34,11 @@ const CONTACT_SLACK_M = 0.3;
  * that, which nobody sees, and a straight walk costs one datan2 instead of one per step.
  */
 const HEADING_TOLERANCE = 0.004;
+/**
+ * A cell counts as inside a walkable rectangle only with this margin on every side, metres: a
+ * point's cell comes from a rounded subtraction, so the point may lie a rounding error outside it.
+ */
+const CLEAR_PAD_M = 1e-6;
 /** Step stamp of a walker that never computed its avoidance (far in the past). */
 const NEVER = -(2 ** 30);
 
@@ -109,6 +114,13 @@ export class PedestrianSteering {
   private headX = new Float64Array(0);
   private headY = new Float64Array(0);
   private headYaw = new Float64Array(0);
+  /**
+   * Per cell of the obstacle grid: 1 when its near list is empty and the whole cell (grown by
+   * CLEAR_PAD_M) lies inside one walkable rectangle. A walker small enough for pushOutOfObstacles'
+   * near-list path (nearReachM - radius - REACH_SLACK_M > 0, the same expression) ending its move in such a cell is pushed out of
+   * nothing and is on walkable ground, so both checks are skipped with the same result.
+   */
+  private readonly clearCell: Uint8Array;
   private agentsRef: CrowdAgents | null = null;
   /** Whether the other person in a hard contact moves too (walkers share the correction). */
   private readonly otherMoves = (j: number): boolean => this.agentsRef !== null && this.agentsRef.role[j] === Role.walker;
@@ -130,6 +142,7 @@ export class PedestrianSteering {
     // The near lists: the margin plus the body (avoidance at the current point, contact tests).
     this.obstacles = new StaticObstacles(scene, this.obst.marginM + body + vmax * this.obst.lookAheadS + 0.05, this.obst.marginM + body + 0.05);
     this.walkable = new WalkableArea(scene, scene.pedestrians.body.radiusM);
+    this.clearCell = clearCells(this.obstacles, this.walkable);
     // Two people approach each other by at most twice the top speed times the steps until the next update.
     this.contactM = 2 * body + 2 * vmax * this.avoidEvery * dt + CONTACT_SLACK_M;
     this.target[6] = this.reachM;
@@ -220,12 +233,21 @@ export class PedestrianSteering {
       if (!fresh) people.queryAround(world, i, this.nb);
       separateHard(world, i, this.nb.ids, 0, this.nb.count, this.otherMoves);
     }
-    const pos = this.pos;
-    pos[0] = world.posX[i]! - ox; pos[1] = world.posY[i]! - oy; pos[2] = r;
-    pushOutOfObstacles(this.obstacles, pos, this.obsScratch);
-    if (!this.walkable.containsAt(pos)) this.walkable.projectAt(pos);
-    world.posX[i] = pos[0]! + ox; world.posY[i] = pos[1]! + oy;
-    lx = pos[0]!; ly = pos[1]!;
+    const px = world.posX[i]! - ox, py = world.posY[i]! - oy;
+    const obs = this.obstacles;
+    // The obstacle cell as cellInside computes it (cellM is 1 m, the division exact either way).
+    const ccol = Math.floor((px - obs.minX) / obs.cellM), crow = Math.floor((py - obs.minY) / obs.cellM);
+    if (obs.nearReachM - r - REACH_SLACK_M > 0 && ccol >= 0 && ccol < obs.cols && crow >= 0 && crow < obs.rows && this.clearCell[crow * obs.cols + ccol] === 1) {
+      // Nothing to push out of and inside the walkable area (see clearCell): both checks are no-ops.
+      lx = px; ly = py;
+    } else {
+      const pos = this.pos;
+      pos[0] = px; pos[1] = py; pos[2] = r;
+      pushOutOfObstacles(obs, pos, this.obsScratch);
+      if (!this.walkable.containsAt(pos)) this.walkable.projectAt(pos);
+      lx = pos[0]!; ly = pos[1]!;
+    }
+    world.posX[i] = lx + ox; world.posY[i] = ly + oy;
 
     // On a crossing: cars stop for it.
     if (nCross > 0 && ly < this.walkable.roadYMax + 0.3 && ly > this.walkable.roadYMin - 0.3) {
@@ -348,4 +370,24 @@ export function turnToward(world: World, i: number, io: Float64Array): void {
   const goal = io[0]!, maxStep = io[1]!;
   const d = wrapAngle(goal - world.bodyYaw[i]!);
   world.bodyYaw[i] = wrapAngle(world.bodyYaw[i]! + (d > maxStep ? maxStep : d < -maxStep ? -maxStep : d));
+}
+
+/**
+ * The clear cells of the obstacle grid (see PedestrianSteering.clearCell): no obstacle in the
+ * near list and the cell, grown by CLEAR_PAD_M, inside one of the walkable rectangles.
+ */
+function clearCells(obs: StaticObstacles, walk: WalkableArea): Uint8Array {
+  const out = new Uint8Array(obs.cols * obs.rows);
+  for (let row = 0; row < obs.rows; row++) {
+    const y0 = obs.minY + row * obs.cellM - CLEAR_PAD_M, y1 = obs.minY + (row + 1) * obs.cellM + CLEAR_PAD_M;
+    for (let col = 0; col < obs.cols; col++) {
+      const c = row * obs.cols + col;
+      if (obs.nearStart[c + 1]! !== obs.nearStart[c]!) continue;
+      const x0 = obs.minX + col * obs.cellM - CLEAR_PAD_M, x1 = obs.minX + (col + 1) * obs.cellM + CLEAR_PAD_M;
+      for (let k = 0; k < walk.n; k++) {
+        if (x0 >= walk.xMin[k]! && x1 <= walk.xMax[k]! && y0 >= walk.yMin[k]! && y1 <= walk.yMax[k]!) { out[c] = 1; break; }
+      }
+    }
+  }
+  return out;
 }

@@ -33,7 +33,6 @@ export class PeopleGrid {
   readonly rows: number;
   itemCount = 0;
   private readonly cellStart: Int32Array;
-  private readonly cellCount: Int32Array;
   private items = new Int32Array(0);
   private itemX = new Float64Array(0);
   private itemY = new Float64Array(0);
@@ -61,7 +60,6 @@ export class PeopleGrid {
     this.rows = Math.floor((maxY - minY) / cellM) + 1;
     const cells = this.cols * this.rows;
     this.cellStart = new Int32Array(cells + 1);
-    this.cellCount = new Int32Array(cells);
   }
 
   /** Rebuilds from the people among slots [from, world.count) at their current positions. */
@@ -73,10 +71,13 @@ export class PeopleGrid {
       const cap = Math.max(n - from, this.items.length * 2, 64);
       this.items = new Int32Array(cap); this.itemX = new Float64Array(cap); this.itemY = new Float64Array(cap);
     }
-    const slotCell = this.slotCell, cellCount = this.cellCount, cellStart = this.cellStart;
+    const slotCell = this.slotCell, cellStart = this.cellStart;
     const cols = this.cols, lastCol = cols - 1, lastRow = this.rows - 1, inv = this.inv, minX = this.minX, minY = this.minY;
     const cells = cols * this.rows;
-    cellCount.fill(0);
+    // Counting sort with one array: counts into cellStart[c], a running sum turns them into the
+    // end of each cell's run, and a descending scatter moves each end back to the run's start
+    // (items of a cell stay in ascending slot order).
+    cellStart.fill(0);
     this.oddCount = 0;
     for (let i = from; i < n; i++) {
       slotCell[i] = -1;
@@ -88,17 +89,17 @@ export class PeopleGrid {
       if (!(cy >= 0)) cy = 0; else if (cy > lastRow) cy = lastRow;
       const c = cy * cols + cx;
       slotCell[i] = c;
-      cellCount[c]!++;
+      cellStart[c]!++;
     }
     let acc = 0;
-    for (let c = 0; c < cells; c++) { cellStart[c] = acc; acc += cellCount[c]!; cellCount[c] = 0; }
+    for (let c = 0; c < cells; c++) { acc += cellStart[c]!; cellStart[c] = acc; }
     cellStart[cells] = acc;
     this.itemCount = acc;
     const items = this.items, ix = this.itemX, iy = this.itemY;
-    for (let i = from; i < n; i++) {
+    for (let i = n - 1; i >= from; i--) {
       const c = slotCell[i]!;
       if (c < 0) continue;
-      const k = cellStart[c]! + cellCount[c]!++;
+      const k = --cellStart[c]!;
       items[k] = i; ix[k] = posX[i]!; iy[k] = posY[i]!;
     }
   }

@@ -5,6 +5,9 @@ import type { CrowdAgents } from './crowd-agents';
 /** How far ahead a non-subject looks, metres. */
 const AHEAD_M = 3;
 
+// Module constants: an imported binding read in a hot loop is slower under node's loaders.
+const NEED = Flag.active | Flag.person, SUBJECT = Flag.subject, AHEAD = GazeMode.ahead;
+
 /**
  * The simple gaze of everyone who is not a subject (config.crowd.ambientGaze = 'facing'): straight
  * ahead along the body's facing, at a point AHEAD_M metres ahead at eye height, so the crowd's
@@ -15,18 +18,19 @@ const AHEAD_M = 3;
  * only when a yaw changed.
  */
 export function applyFacingGaze(world: World, agents: CrowdAgents, from = 0): void {
-  const { flags, posX, posY, bodyYaw, lookH } = world;
+  for (let i = from; i < world.count; i++) faceAhead(world, agents, i);
+}
+
+/** applyFacingGaze for slot `i` alone (nothing unless it holds a live person who is not a subject). */
+export function faceAhead(world: World, agents: CrowdAgents, i: number): void {
+  const f = world.flags[i]!;
+  if ((f & NEED) !== NEED || (f & SUBJECT) !== 0) return;
   const { trigYaw, trigCos, trigSin } = agents;
-  const need = Flag.active | Flag.person;
-  for (let i = from; i < world.count; i++) {
-    const f = flags[i]!;
-    if ((f & need) !== need || (f & Flag.subject) !== 0) continue;
-    const yaw = bodyYaw[i]!;
-    if (trigYaw[i] !== yaw) { trigYaw[i] = yaw; trigCos[i] = dcos(yaw); trigSin[i] = dsin(yaw); }
-    world.gazeMode[i] = GazeMode.ahead;
-    world.gazeTarget[i] = -1;
-    world.gazePointX[i] = posX[i]! + AHEAD_M * trigCos[i]!;
-    world.gazePointY[i] = posY[i]! + AHEAD_M * trigSin[i]!;
-    world.gazePointH[i] = lookH[i]!;
-  }
+  const yaw = world.bodyYaw[i]!;
+  if (trigYaw[i] !== yaw) { trigYaw[i] = yaw; trigCos[i] = dcos(yaw); trigSin[i] = dsin(yaw); }
+  world.gazeMode[i] = AHEAD;
+  world.gazeTarget[i] = -1;
+  world.gazePointX[i] = world.posX[i]! + AHEAD_M * trigCos[i]!;
+  world.gazePointY[i] = world.posY[i]! + AHEAD_M * trigSin[i]!;
+  world.gazePointH[i] = world.lookH[i]!;
 }

@@ -11,6 +11,9 @@ export interface AvoidanceParams {
 /** Distance beyond contact plus comfort over which the separation push grows, metres. */
 const SEPARATION_BAND_M = 0.3;
 
+// Module constants: an imported binding read in a hot loop is slower under node's loaders.
+const PERSON = Flag.person, ACTIVE = Flag.active;
+
 /**
  * Collision avoidance between people: adds to acc[0], acc[1] a velocity correction (m/s) for the
  * person in `self` (who keeps `comfort[self]` metres beyond contact) from the people in `nb`
@@ -29,7 +32,7 @@ export function avoidPeople(world: World, self: number, nb: NeighbourBuffer, com
   let ax = 0, ay = 0;
   for (let k = 0; k < nb.count; k++) {
     const j = nb.ids[k]!;
-    if ((flags[j]! & Flag.person) === 0) continue;
+    if ((flags[j]! & PERSON) === 0) continue;
     const px = posX[j]! - xi, py = posY[j]! - yi;
     const d = Math.sqrt(px * px + py * py);
     const rsum = ri + radius[j]! + comfortM;
@@ -74,7 +77,7 @@ export function separateHard(world: World, self: number, ids: Int32Array, from: 
   const end = from + count;
   for (let k = from; k < end; k++) {
     const j = ids[k]!;
-    if ((flags[j]! & Flag.person) === 0 || (flags[j]! & Flag.active) === 0) continue;
+    if ((flags[j]! & PERSON) === 0 || (flags[j]! & ACTIVE) === 0) continue;
     const px = posX[self]! - posX[j]!, py = posY[self]! - posY[j]!;
     const min = radius[self]! + radius[j]!;
     const d2 = px * px + py * py;

@@ -2,15 +2,18 @@ import { DEG } from '../math/det-math';
 import type { SimContext, SimSystem } from '../sim-context';
 import { Kind } from '../world/entity-kind';
 import { Flag } from '../world/world';
-import { applyFacingGaze } from './ambient-gaze';
+import { applyFacingGaze, faceAhead } from './ambient-gaze';
 import { BusState } from './bus-schedule';
-import { followOwners } from './carried-objects';
+import { followOwner, followOwners } from './carried-objects';
 import { CrowdAgents, PathEnd, Posture, Role } from './crowd-agents';
 import { CrowdLayout } from './crowd-layout';
 import { PedestrianSteering, turnToward, WalkResult } from './pedestrian-steering';
 import { PeopleGrid } from './people-grid';
 import { CrowdSpawner } from './spawner';
 import { VehicleTraffic } from './vehicle-traffic';
+
+// Module constants: an imported binding read in a hot loop is slower under node's loaders.
+const ACTIVE = Flag.active, FAR_SIDE = Flag.farSide, WALKER = Role.walker, WAITER = Role.waiter, END_WAIT = PathEnd.wait;
 
 /**
  * Builds the scene's entities and moves the crowd each step: static objects, waiting people at
@@ -133,20 +136,20 @@ export class CrowdSystem implements SimSystem {
     const fs = ctx.scene.layout.farSide, farX0 = fs.xMin, farX1 = fs.xMax, farY0 = fs.yMin, farY1 = fs.yMax;
     this.people.rebuild(w, this.staticEnd);
     for (let i = this.staticEnd; i < w.count; i++) {
-      if ((w.flags[i]! & Flag.active) === 0 || a.uid[i] !== w.uid[i]) continue;
+      if ((w.flags[i]! & ACTIVE) === 0 || a.uid[i] !== w.uid[i]) continue;
       const role = a.role[i];
-      if (role === Role.walker) {
+      if (role === WALKER) {
         const r = this.steering.step(w, a, this.people, this.traffic, i, this.crossingBusy);
         if (r === WalkResult.arrived) {
-          if (a.pathEnd[i] === PathEnd.wait) this.spawner.settle(ctx, a, i);
+          if (a.pathEnd[i] === END_WAIT) this.spawner.settle(ctx, a, i);
           else { this.spawner.despawn(ctx, a, i); continue; }
         }
         const t = a.tile[i]!;
         // In the far-side region (L.inFarSide, inlined: no numbers passed, V8 would box them).
         const fx = w.posX[i]! - L.originX[t]!, fy = w.posY[i]! - L.originY[t]!;
         const far = fx >= farX0 && fx <= farX1 && fy >= farY0 && fy <= farY1;
-        w.flags[i] = far ? w.flags[i]! | Flag.farSide : w.flags[i]! & ~Flag.farSide;
-      } else if (role === Role.waiter) {
+        w.flags[i] = far ? w.flags[i]! | FAR_SIDE : w.flags[i]! & ~FAR_SIDE;
+      } else if (role === WAITER) {
         turnIo[0] = a.restYaw[i]!;
         turnToward(w, i, turnIo);
         if (ctx.time >= a.waitUntil[i]!) this.spawner.maybeBoard(ctx, a, this.traffic, i, this.openBus);
@@ -156,8 +159,11 @@ export class CrowdSystem implements SimSystem {
     this.traffic.step(w, a, ctx.time, dt, this.crossingBusy, this.removeVehicle);
     this.spawner.serveBuses(ctx, a, this.traffic, this.staticEnd);
     this.spawner.topUp(ctx, a);
-    followOwners(w, a, this.staticEnd);
-    if (ctx.config.crowd.ambientGaze === 'facing') applyFacingGaze(w, this.agents, this.staticEnd);
+    // followOwners then applyFacingGaze, as one pass: the first writes only carried objects and
+    // the second only people, from fields of people the first never writes (the shared cos/sin
+    // memo holds the same values whichever fills it), so the result is the same.
+    if (ctx.config.crowd.ambientGaze === 'facing') for (let i = this.staticEnd; i < w.count; i++) { followOwner(w, a, i); faceAhead(w, a, i); }
+    else followOwners(w, a, this.staticEnd);
   }
 
   /** For each tile, a bus standing at the stop with its doors open (or -1). */

@@ -1,5 +1,8 @@
 import { CrowdAgents, MAX_PATH_POINTS, PointFlag } from './crowd-agents';
 
+// Module constants: an imported binding read in a hot loop is slower under node's loaders.
+const EXACT = PointFlag.exact;
+
 /**
  * Path following: the point a walker heads for is its current waypoint shifted sideways by the
  * walker's lateral offset (`CrowdAgents.lat`, metres, positive to the left of the segment leading
@@ -21,7 +24,7 @@ export function currentTarget(a: CrowdAgents, slot: number, out: Float64Array): 
   if (len > 1e-9) { dx /= len; dy /= len; } else { dx = 1; dy = 0; }
   out[2] = dx; out[3] = dy;
   const f = a.pathFlags[base + k]!;
-  if ((f & PointFlag.exact) !== 0) { out[0] = px; out[1] = py; return f; }
+  if ((f & EXACT) !== 0) { out[0] = px; out[1] = py; return f; }
   const lat = a.lat[slot]!;
   out[0] = px - dy * lat;
   out[1] = py + dx * lat;
@@ -38,6 +41,6 @@ export function currentTarget(a: CrowdAgents, slot: number, out: Float64Array): 
 export function reachedTarget(t: Float64Array, flags: number): boolean {
   const dx = t[4]! - t[0]!, dy = t[5]! - t[1]!;
   const d2 = dx * dx + dy * dy;
-  if ((flags & PointFlag.exact) !== 0) return d2 < t[7]! * t[7]!;
+  if ((flags & EXACT) !== 0) return d2 < t[7]! * t[7]!;
   return d2 < t[6]! * t[6]! || dx * t[2]! + dy * t[3]! >= 0;
 }

@@ -42,6 +42,9 @@ const CLEAR_PAD_M = 1e-6;
 /** Step stamp of a walker that never computed its avoidance (far in the past). */
 const NEVER = -(2 ** 30);
 
+// Module constants: an imported binding read in a hot loop is slower under node's loaders.
+const WALKER = Role.walker, CROSS_WAIT = PointFlag.crossWait, EXACT = PointFlag.exact;
+
 /**
  * Steering of one walking person per step (Reynolds-style behaviours summed into a desired
  * velocity, then relaxed toward it): path following toward the current waypoint, avoidance of
@@ -123,7 +126,7 @@ export class PedestrianSteering {
   private readonly clearCell: Uint8Array;
   private agentsRef: CrowdAgents | null = null;
   /** Whether the other person in a hard contact moves too (walkers share the correction). */
-  private readonly otherMoves = (j: number): boolean => this.agentsRef !== null && this.agentsRef.role[j] === Role.walker;
+  private readonly otherMoves = (j: number): boolean => this.agentsRef !== null && this.agentsRef.role[j] === WALKER;
 
   /** `dt`: the simulation's fixed step, seconds. */
   constructor(scene: SceneDefinition, private readonly layout: CrowdLayout, private readonly dt: number) {
@@ -171,7 +174,7 @@ export class PedestrianSteering {
     while (reachedTarget(tg, flags)) {
       const k = agents.pathIdx[i]!;
       if (k >= agents.pathLen[i]! - 1) return WalkResult.arrived;
-      if ((flags & PointFlag.crossWait) !== 0) {
+      if ((flags & CROSS_WAIT) !== 0) {
         const nx = agents.pathX[i * MAX_PATH_POINTS + k + 1]!;
         const c = L.crossingAt(nx);
         if (c >= 0 && traffic.crossingThreatened(world, agents, t, c)) { hold = true; break; }
@@ -189,7 +192,7 @@ export class PedestrianSteering {
       if (d > 1e-9) {
         let sp = pref;
         const last = agents.pathIdx[i]! === agents.pathLen[i]! - 1;
-        if (last && (flags & PointFlag.exact) !== 0 && d < ARRIVE_M) sp = (pref * d) / ARRIVE_M;
+        if (last && (flags & EXACT) !== 0 && d < ARRIVE_M) sp = (pref * d) / ARRIVE_M;
         dvx = (dx / d) * sp; dvy = (dy / d) * sp;
       }
     }

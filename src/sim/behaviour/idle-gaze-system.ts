@@ -33,6 +33,9 @@ const Role = { none: 0, subject: 1, ambient: 2 } as const;
 const MAX_TYPES = 10;
 const NO_TYPE = 255;
 
+/** Key of an empty body-yaw memo slot (radians; far outside the wrapped range [-pi, pi]). */
+const FACE_UNSET = 1e30;
+
 /**
  * The paper's idle-gaze behaviours (Section 4) for every subject, and, with
  * config.crowd.ambientGaze 'model', for the other people too (without events).
@@ -106,7 +109,7 @@ export class IdleGazeSystem implements SimSystem {
   /** Random direction relative to the body: cos/sin of yaw, cos/sin of pitch. */
   private rndCy = new Float64Array(0);
   /**
-   * Body yaw (radians) whose dcos and dsin are in faceCos and faceSin, per slot (NaN: none): the
+   * Body yaw (radians) whose dcos and dsin are in faceCos and faceSin, per slot (FACE_UNSET, a finite value no body yaw takes: none; finite for the state scanner): the
    * gaze point is refreshed every step, and a walker's body yaw mostly stays the same from one
    * step to the next (the crowd leaves it untouched once it faces its goal), so the two
    * deterministic trig calls are skipped then; same values, since dcos and dsin are pure (zero's
@@ -233,7 +236,7 @@ export class IdleGazeSystem implements SimSystem {
     this.expType = u(this.expType);
     this.rndCy = f(this.rndCy);
     this.faceYaw = f(this.faceYaw);
-    this.faceYaw.fill(NaN, this.cap, c);
+    this.faceYaw.fill(FACE_UNSET, this.cap, c);
     this.faceCos = f(this.faceCos);
     this.faceSin = f(this.faceSin);
     this.rndSy = f(this.rndSy);

@@ -244,7 +244,7 @@ export class IdleGazeSystem implements SimSystem {
     this.role[s] = w.has(s, FL.subject) ? Role.subject : Role.ambient;
     // Streams are created once per agent and kept (rng-streams.ts).
     const prof = ctx.rng.stream(`agent:${ctx.world.streamKey[s]}:profile`);
-    const p = drawProfile(prof, ctx.config.profiles);
+    const p = drawProfile(prof, ctx.config.profiles, ctx.world.streamKey[s], ctx.rng);
     this.profile[s] = profileIndex(p.extrovert, p.shortGlancer);
     // Stagger the ticks: the first one falls at a per-agent phase within one interval.
     this.nextTick[s] = ctx.time + prof.next() * this.intervalS;

@@ -7,6 +7,7 @@ import { DecisionTable } from '../decision/decision-table';
 import { chooseTarget, choiceWeights, emptyChoice, lookProbability } from '../decision/choose-target';
 import { chooseFallback, fallbackDurations } from '../decision/fallback';
 import { drawDuration, SkewedRng, type DurationDistribution } from '../decision/draw-duration';
+import { StratifiedDraws, StratifiedRng } from '../decision/stratified-draws';
 import { GazeMemory } from '../decision/memory';
 import { choiceProfiles, drawProfile, profileIndex, type ChoiceProfile } from '../decision/profile';
 import { DIRECTION_AREA, DIRECTION_ZONE, findInterrupter, interrupts } from '../decision/watchfulness';
@@ -32,6 +33,10 @@ const Role = { none: 0, subject: 1, ambient: 2 } as const;
 /** Decision-table types per agent kept for exposure (the waiting table has 10, walking 5). */
 const MAX_TYPES = 10;
 const NO_TYPE = 255;
+/** Key bases of the stratified decision draws: look by type [0, MAX_TYPES), entity duration by type, fallback duration by GazeMode code (< 8). */
+const STRATA_DURATION = MAX_TYPES;
+const STRATA_FALLBACK = 2 * MAX_TYPES;
+const STRATA_KEYS = STRATA_FALLBACK + 8;
 
 /**
  * The paper's idle-gaze behaviours (Section 4) for every subject, and, with
@@ -122,11 +127,20 @@ export class IdleGazeSystem implements SimSystem {
   /** Scratch for the uids an agent remembers (GazeMemory.liveUids), grown with the memory capacity. */
   private liveUids = new Int32Array(16);
   private readonly skewed = new SkewedRng();
+  /**
+   * The run's stratified decision draws (stream decisions:strata; keys: look by type at 0 +,
+   * entity duration by type at STRATA_DURATION +, fallback duration by GazeMode at STRATA_FALLBACK +)
+   * and the two views the call sites pass; their `draws` is null with sampling 'independent'.
+   */
+  private readonly strata: StratifiedDraws;
+  private readonly lookRng = new StratifiedRng();
+  private readonly durRng = new StratifiedRng();
 
   constructor(ctx: SimContext) {
     this.situation = ctx.scene.situation;
     const fy = (ctx.scene as { farSideY?: unknown }).farSideY;
     this.farSideY = typeof fy === 'number' && Number.isFinite(fy) ? fy : null;
+    this.strata = new StratifiedDraws(ctx.rng.stream('decisions:strata'), STRATA_KEYS);
     this.applyConfig(ctx.config);
   }
 
@@ -162,6 +176,7 @@ export class IdleGazeSystem implements SimSystem {
     const sit = this.situation === 'waiting' ? cfg.waiting : cfg.walking;
     this.fallback = sit.fallback;
     this.distribution = sit.durationDistribution;
+    this.lookRng.draws = this.durRng.draws = sit.sampling === 'stratified' ? this.strata : null;
     this.intervalS = 1 / sit.updateHz;
     this.profiles = choiceProfiles(cfg.profiles);
     if (cfg.memory.capacity !== this.memory.capacity) this.memory = new GazeMemory(cfg.memory.capacity);
@@ -504,7 +519,9 @@ export class IdleGazeSystem implements SimSystem {
     const prof = this.profiles[this.profile[s]!]!;
     if (interrupt >= 0) {
       const lookP = lookProbability(set, interrupt, this.table, prof);
-      if (rng.next() < lookP) {
+      this.lookRng.shadow = rng;
+      this.lookRng.key = set.type[interrupt]!;
+      if (this.lookRng.next() < lookP) {
         this.log.push(s, ctx.time, set.uid[interrupt]!, set.type[interrupt]!, 0, lookP, false, true, GM.entity, set.potentialCount);
         this.startEntityGaze(ctx, s, interrupt, 'interrupted', null, lookP, prof);
       } else {
@@ -515,7 +532,7 @@ export class IdleGazeSystem implements SimSystem {
       this.expType[s] = set.type[interrupt]!;
       return;
     }
-    const c = chooseTarget(set, this.table, prof, rng, this.choice);
+    const c = chooseTarget(set, this.table, prof, rng, this.choice, this.lookRng);
     if (c.index >= 0 && c.looked) {
       this.log.push(s, ctx.time, set.uid[c.index]!, set.type[c.index]!, c.choiceP, c.lookP, false, false, GM.entity, set.potentialCount);
       this.startEntityGaze(ctx, s, c.index, 'choice', c.choiceP, c.lookP, prof);
@@ -532,7 +549,9 @@ export class IdleGazeSystem implements SimSystem {
   /** A fallback gaze in direction `mode` with a duration drawn from its range. */
   private startFallback(ctx: SimContext, s: number, mode: number, prof: ChoiceProfile): void {
     const r = fallbackDurations(this.fallback, mode);
-    const dur = drawDuration(this.rngs[s]!, r.minS, r.maxS, r.avgS, this.distribution, prof.durationSkew, this.skewed);
+    this.durRng.shadow = this.rngs[s]!;
+    this.durRng.key = STRATA_FALLBACK + mode;
+    const dur = drawDuration(this.durRng, r.minS, r.maxS, r.avgS, this.distribution, prof.durationSkew, this.skewed);
     this.startDirectionGaze(ctx, s, mode, dur, 'fallback');
     this.minEnd[s] = ctx.time + r.minS;
   }
@@ -564,7 +583,9 @@ export class IdleGazeSystem implements SimSystem {
   private startEntityGaze(ctx: SimContext, s: number, i: number, reason: GazeReason, choiceP: number | null, lookP: number | null, prof: ChoiceProfile): void {
     const t = this.set.type[i]!;
     const tb = this.table;
-    const dur = drawDuration(this.rngs[s]!, tb.minS[t]!, tb.maxS[t]!, tb.avgS[t]!, this.distribution, prof.durationSkew, this.skewed);
+    this.durRng.shadow = this.rngs[s]!;
+    this.durRng.key = STRATA_DURATION + t;
+    const dur = drawDuration(this.durRng, tb.minS[t]!, tb.maxS[t]!, tb.avgS[t]!, this.distribution, prof.durationSkew, this.skewed);
     this.beginEntity(ctx, s, i, dur, reason, choiceP, lookP);
     this.minEnd[s] = ctx.time + tb.minS[t]!;
   }

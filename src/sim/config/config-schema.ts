@@ -59,6 +59,10 @@ const fallbackSchema = z
 
 const distributionSchema = z.enum(['uniform', 'triangular']).describe('uniform(min, max) as in the paper, or triangular on [min, max] with mean avgS');
 
+const samplingSchema = z
+  .enum(['stratified', 'independent'])
+  .describe("How a run's look decisions and gaze durations are drawn: stratified per decision-table type and fallback direction (each draw keeps its distribution; a run's look shares and mean durations follow the table closely) or independently per draw");
+
 const zoneRowSchema = z.object({ object: targetRowSchema, person: targetRowSchema }).strict();
 
 export const ZONE_NAMES = ['intimate', 'personal', 'social', 'public', 'extra'] as const;
@@ -111,8 +115,8 @@ export const simConfigSchema = z
         approachSpeedMps: z.number().min(0).max(50),
       })
       .strict(),
-    waiting: z.object({ updateHz: z.number().gt(0).max(60), durationDistribution: distributionSchema, table: waitingTableSchema, fallback: fallbackSchema }).strict(),
-    walking: z.object({ updateHz: z.number().gt(0).max(60), durationDistribution: distributionSchema, table: walkingTableSchema, fallback: fallbackSchema }).strict(),
+    waiting: z.object({ updateHz: z.number().gt(0).max(60), durationDistribution: distributionSchema, sampling: samplingSchema, table: waitingTableSchema, fallback: fallbackSchema }).strict(),
+    walking: z.object({ updateHz: z.number().gt(0).max(60), durationDistribution: distributionSchema, sampling: samplingSchema, table: walkingTableSchema, fallback: fallbackSchema }).strict(),
     memory: z.object({ spanS: durationS, capacity: z.number().int().min(0).max(64), ownObjectsExempt: z.boolean() }).strict(),
     watchfulness: z
       .object({ enabled: z.boolean(), interruptProbability: prob, minGazeS: durationS, higherArea: z.boolean(), closerZone: z.boolean() })

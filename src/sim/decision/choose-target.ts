@@ -4,6 +4,7 @@ import { Kind } from '../world/entity-kind';
 import type { DecisionTable } from './decision-table';
 import type { ChoiceProfile } from './profile';
 import { dpow } from './det-pow';
+import type { StratifiedRng } from './stratified-draws';
 
 const PERSON = Kind.person;
 const dpowL = dpow;
@@ -92,8 +93,10 @@ export function lookProbability(set: PerceivedSet, i: number, table: DecisionTab
  * The paper's decision step (Section 4): pick a single target among the eligible potential
  * targets by choice probability (one draw), then look at it or not by its look probability
  * (a second draw). Writes the outcome to `out` and returns it. No draw if nothing is eligible.
+ * `look`, if given, supplies the look draw instead: its key is set to the picked target's type and
+ * its shadow to `rng` (so `rng` advances the same either way; see StratifiedRng).
  */
-export function chooseTarget(set: PerceivedSet, table: DecisionTable, profile: ChoiceProfile, rng: Rng, out: ChoiceResult): ChoiceResult {
+export function chooseTarget(set: PerceivedSet, table: DecisionTable, profile: ChoiceProfile, rng: Rng, out: ChoiceResult, look: StratifiedRng | null = null): ChoiceResult {
   out.index = -1;
   out.choiceP = 0;
   out.lookP = 0;
@@ -105,6 +108,11 @@ export function chooseTarget(set: PerceivedSet, table: DecisionTable, profile: C
   out.index = i;
   out.choiceP = set.weight[i]! / total;
   out.lookP = lookProbability(set, i, table, profile);
-  out.looked = rng.next() < out.lookP;
+  if (look === null) out.looked = rng.next() < out.lookP;
+  else {
+    look.shadow = rng;
+    look.key = set.type[i]!;
+    out.looked = look.next() < out.lookP;
+  }
   return out;
 }

@@ -32,6 +32,21 @@ describe('configuration validation', () => {
     expect(issues[0]!.message).toContain('stratified');
   });
 
+  it('refuses an unknown waiting.sampling / walking.sampling, naming the field and the choices', () => {
+    for (const sit of ['waiting', 'walking'] as const) {
+      const issues = issuesWith((c) => { (c[sit] as Record<string, unknown>).sampling = 'latin'; });
+      expect(issues.map((i) => i.path)).toEqual([`${sit}.sampling`]);
+      expect(issues[0]!.message).toContain(`${sit}.sampling`);
+      expect(issues[0]!.message).toContain('"latin"');
+      expect(issues[0]!.message).toContain('independent');
+    }
+  });
+
+  it('defaults to stratified decision sampling in both situations', () => {
+    const c = defaultConfig();
+    expect([c.waiting.sampling, c.walking.sampling]).toEqual(['stratified', 'stratified']);
+  });
+
   it('refuses a negative probability', () => {
     const issues = issuesWith((c) => { c.waiting.table.social.person.choice = -0.1; });
     expect(issues.map((i) => i.path)).toEqual(['waiting.table.social.person.choice']);

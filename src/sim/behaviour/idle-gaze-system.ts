@@ -33,10 +33,14 @@ const Role = { none: 0, subject: 1, ambient: 2 } as const;
 /** Decision-table types per agent kept for exposure (the waiting table has 10, walking 5). */
 const MAX_TYPES = 10;
 const NO_TYPE = 255;
-/** Key bases of the stratified decision draws: look by type [0, MAX_TYPES), entity duration by type, fallback duration by GazeMode code (< 8). */
+/**
+ * Key bases of the stratified decision draws: look by type [0, MAX_TYPES), entity duration by type,
+ * fallback duration by GazeMode code (< 8), then the fallback's ground-on-decline draw and direction pick.
+ */
 const STRATA_DURATION = MAX_TYPES;
 const STRATA_FALLBACK = 2 * MAX_TYPES;
-const STRATA_KEYS = STRATA_FALLBACK + 8;
+const STRATA_DIRECTION = STRATA_FALLBACK + 8;
+const STRATA_KEYS = STRATA_DIRECTION + 2;
 
 /**
  * The paper's idle-gaze behaviours (Section 4) for every subject, and, with
@@ -129,8 +133,9 @@ export class IdleGazeSystem implements SimSystem {
   private readonly skewed = new SkewedRng();
   /**
    * The run's stratified decision draws (stream decisions:strata; keys: look by type at 0 +,
-   * entity duration by type at STRATA_DURATION +, fallback duration by GazeMode at STRATA_FALLBACK +)
-   * and the two views the call sites pass; their `draws` is null with sampling 'independent'.
+   * entity duration by type at STRATA_DURATION +, fallback duration by GazeMode at STRATA_FALLBACK +,
+   * fallback direction at STRATA_DIRECTION +) and the two views the call sites pass; their `draws`
+   * is null with sampling 'independent'.
    */
   private readonly strata: StratifiedDraws;
   private readonly lookRng = new StratifiedRng();
@@ -525,7 +530,7 @@ export class IdleGazeSystem implements SimSystem {
         this.log.push(s, ctx.time, set.uid[interrupt]!, set.type[interrupt]!, 0, lookP, false, true, GM.entity, set.potentialCount);
         this.startEntityGaze(ctx, s, interrupt, 'interrupted', null, lookP, prof);
       } else {
-        const mode = chooseFallback(rng, this.fallback, true);
+        const mode = chooseFallback(rng, this.fallback, true, this.lookRng, STRATA_DIRECTION);
         this.log.push(s, ctx.time, set.uid[interrupt]!, set.type[interrupt]!, 0, lookP, true, true, mode, set.potentialCount);
         this.startFallback(ctx, s, mode, prof);
       }
@@ -539,7 +544,7 @@ export class IdleGazeSystem implements SimSystem {
       this.expType[s] = set.type[c.index]!;
       return;
     }
-    const mode = chooseFallback(rng, this.fallback, c.index >= 0);
+    const mode = chooseFallback(rng, this.fallback, c.index >= 0, this.lookRng, STRATA_DIRECTION);
     if (c.index >= 0) this.log.push(s, ctx.time, set.uid[c.index]!, set.type[c.index]!, c.choiceP, c.lookP, true, false, mode, set.potentialCount);
     else this.log.push(s, ctx.time, 0, NO_TYPE, 0, 0, false, false, mode, set.potentialCount);
     this.startFallback(ctx, s, mode, prof);

@@ -3,6 +3,7 @@ import { PerceivedSet } from '../../../src/sim/attention/potential-targets';
 import { chooseTarget, emptyChoice } from '../../../src/sim/decision/choose-target';
 import { DecisionTable } from '../../../src/sim/decision/decision-table';
 import { drawDuration, SkewedRng } from '../../../src/sim/decision/draw-duration';
+import { chooseFallback } from '../../../src/sim/decision/fallback';
 import { neutralProfile } from '../../../src/sim/decision/profile';
 import { STRATA_BLOCK, StratifiedDraws, StratifiedRng } from '../../../src/sim/decision/stratified-draws';
 import { configWith } from '../../../src/sim/config/defaults';
@@ -162,5 +163,27 @@ describe('stratified decision draws (shuffle bag): exact marginals, balanced blo
     expect(looks).toBeGreaterThanOrEqual(100 * Math.floor(B * p));
     expect(looks).toBeLessThanOrEqual(100 * Math.ceil(B * p));
     expect(Math.abs(looks / n - p)).toBeLessThan(1 / B);
+  });
+
+  it('fallback direction: independent is the bare stream; stratified meets groundOnDecline per block and advances the stream the same', () => {
+    const f = configWith({}).walking.fallback;
+    const old = new RngStreams(8).stream('agent:2:decide');
+    const now = new RngStreams(8).stream('agent:2:decide');
+    const plain = new StratifiedRng();
+    for (let k = 0; k < 2000; k++) expect(chooseFallback(now, f, k % 3 === 0, plain, 4)).toBe(chooseFallback(old, f, k % 3 === 0));
+    const strat = new StratifiedRng();
+    strat.draws = new StratifiedDraws(new RngStreams(8).stream('decisions:strata'), 6);
+    let ground = 0;
+    const n = B * 50;
+    for (let k = 0; k < n; k++) {
+      chooseFallback(now, f, true, strat, 4);
+      old.next(); // the ground-on-decline draw
+      if (strat.key === 4) ground++; // the pick (key 5) is drawn only when the ground was not taken
+      else old.next();
+    }
+    expect(now.next()).toBe(old.next());
+    const p = f.groundOnDecline;
+    expect(ground).toBeGreaterThanOrEqual(50 * Math.floor(B * p));
+    expect(ground).toBeLessThanOrEqual(50 * Math.ceil(B * p));
   });
 });

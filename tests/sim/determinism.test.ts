@@ -46,8 +46,10 @@ describe('determinism', () => {
   });
   it('adding an agent far away does not change the others\' draws (independent streams per agent)', () => {
     // Everyone is created at t = 0; the extra subject comes last, so no other uid (stream name) changes.
+    // Stratified decision sampling (walking.sampling) shares one run-level stream over the subjects by
+    // design, so this property is that of independent sampling.
     const scene = (extra: boolean): SimEvent[] => {
-      const h = harness('walking', { seed: 21 });
+      const h = harness('walking', { seed: 21, walking: { sampling: 'independent' } });
       const w = h.ctx.world;
       for (let i = 0; i < 8; i++) addObject(w, 'shop', i * 5, 3);
       for (let i = 0; i < 3; i++) addPerson(w, i * 3, 0, { subject: true, vx: 1.3 });

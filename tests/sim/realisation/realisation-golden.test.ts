@@ -131,10 +131,13 @@ describe('RealisationSystem: bit-identical results (golden digests)', () => {
     // This digest also depends on the crowd and the behaviour (they set the gaze points). It was
     // first recorded from the original realisation code (commit 6e02043 and before) and matched
     // the rewrite bit for bit; it was re-recorded once, with realisation unchanged, after the
-    // behaviour kept gazes to their planned end and people got per-flow stream keys. Re-record it
-    // only for such upstream changes, never for a change in src/sim/realisation.
+    // behaviour kept gazes to their planned end and people got per-flow stream keys; and again,
+    // with realisation's rewrite (issue 8, round 1) still bit-identical (the scripted digest above
+    // and realisation-reference.test.ts hold it), after upstream changes: crowd avoidance at 15 Hz,
+    // perception reused at gaze ends, stratified profiles and decision draws, recalibration.
+    // Re-record it only for such upstream changes, never for a change in src/sim/realisation.
     const r = streetDigest();
     expect(r.blinks).toBeGreaterThan(10);
-    expect(r).toEqual({ hex: 'a80ba0330052935f', blinks: 178, words: 531455 });
+    expect(r).toEqual({ hex: '140d73a889391969', blinks: 171, words: 531413 });
   });
 });

@@ -40,7 +40,9 @@ const NO_TYPE = 255;
 const STRATA_DURATION = MAX_TYPES;
 const STRATA_FALLBACK = 2 * MAX_TYPES;
 const STRATA_DIRECTION = STRATA_FALLBACK + 8;
-const STRATA_KEYS = STRATA_DIRECTION + 2;
+/** Key of the watchfulness interrupt draw (one key for every gaze). */
+const STRATA_INTERRUPT = STRATA_DIRECTION + 2;
+const STRATA_KEYS = STRATA_INTERRUPT + 1;
 
 /** Key of an empty body-yaw memo slot (radians; far outside the wrapped range [-pi, pi]). */
 const FACE_UNSET = 1e30;
@@ -153,6 +155,7 @@ export class IdleGazeSystem implements SimSystem {
   private readonly strata: StratifiedDraws;
   private readonly lookRng = new StratifiedRng();
   private readonly durRng = new StratifiedRng();
+  private readonly interruptRng = new StratifiedRng();
 
   constructor(ctx: SimContext) {
     this.situation = ctx.scene.situation;
@@ -194,7 +197,7 @@ export class IdleGazeSystem implements SimSystem {
     const sit = this.situation === 'waiting' ? cfg.waiting : cfg.walking;
     this.fallback = sit.fallback;
     this.distribution = sit.durationDistribution;
-    this.lookRng.draws = this.durRng.draws = sit.sampling === 'stratified' ? this.strata : null;
+    this.lookRng.draws = this.durRng.draws = this.interruptRng.draws = sit.sampling === 'stratified' ? this.strata : null;
     this.intervalS = 1 / sit.updateHz;
     this.profiles = choiceProfiles(cfg.profiles);
     if (cfg.memory.capacity !== this.memory.capacity) this.memory = new GazeMemory(cfg.memory.capacity);
@@ -510,7 +513,9 @@ export class IdleGazeSystem implements SimSystem {
     if (!this.watch.enabled || ctx.time < this.minEnd[s]! - 1e-9) return;
     const k = findInterrupter(set, this.prev[s]!, this.prevCount[s]!, area, zone, this.watch);
     if (k < 0) return;
-    if (!interrupts(this.rngs[s]!, ctx.time - w.gazeStart[s]!, this.watch)) return;
+    this.interruptRng.shadow = this.rngs[s]!;
+    this.interruptRng.key = STRATA_INTERRUPT;
+    if (!interrupts(this.interruptRng, ctx.time - w.gazeStart[s]!, this.watch)) return;
     this.endGaze(ctx, s, 'interrupted', ctx.time);
     this.decideModel(ctx, s, k);
   }

@@ -5,6 +5,7 @@ import { DecisionTable } from '../../../src/sim/decision/decision-table';
 import { drawDuration, SkewedRng } from '../../../src/sim/decision/draw-duration';
 import { chooseFallback } from '../../../src/sim/decision/fallback';
 import { neutralProfile } from '../../../src/sim/decision/profile';
+import { interrupts } from '../../../src/sim/decision/watchfulness';
 import { STRATA_BLOCK, StratifiedDraws, StratifiedRng } from '../../../src/sim/decision/stratified-draws';
 import { configWith } from '../../../src/sim/config/defaults';
 import { RngStreams } from '../../../src/sim/random/rng-streams';
@@ -185,5 +186,29 @@ describe('stratified decision draws (shuffle bag): exact marginals, balanced blo
     const p = f.groundOnDecline;
     expect(ground).toBeGreaterThanOrEqual(50 * Math.floor(B * p));
     expect(ground).toBeLessThanOrEqual(50 * Math.ceil(B * p));
+  });
+
+  it('watchfulness interrupt: independent is the bare stream; stratified meets interruptProbability per block and advances the stream the same', () => {
+    const w = { ...configWith({}).watchfulness, interruptProbability: 0.3 };
+    const old = new RngStreams(9).stream('agent:3:decide');
+    const now = new RngStreams(9).stream('agent:3:decide');
+    const plain = new StratifiedRng();
+    plain.shadow = now;
+    for (let k = 0; k < 2000; k++) expect(interrupts(plain, 5, w)).toBe(interrupts(old, 5, w));
+    const strat = new StratifiedRng();
+    strat.shadow = now;
+    strat.draws = new StratifiedDraws(new RngStreams(9).stream('decisions:strata'), 1);
+    let cuts = 0;
+    for (let k = 0; k < B * 50; k++) {
+      if (interrupts(strat, 5, w)) cuts++;
+      old.next();
+    }
+    expect(now.next()).toBe(old.next());
+    // Each complete block of B draws has floor(B p) or ceil(B p) draws below p.
+    expect(cuts).toBeGreaterThanOrEqual(50 * Math.floor(B * w.interruptProbability));
+    expect(cuts).toBeLessThanOrEqual(50 * Math.ceil(B * w.interruptProbability));
+    // Before minGazeS nothing interrupts and nothing is drawn.
+    expect(interrupts(strat, w.minGazeS / 2, w)).toBe(false);
+    expect(now.next()).toBe(old.next());
   });
 });

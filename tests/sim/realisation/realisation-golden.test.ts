@@ -138,6 +138,6 @@ describe('RealisationSystem: bit-identical results (golden digests)', () => {
     // Re-record it only for such upstream changes, never for a change in src/sim/realisation.
     const r = streetDigest();
     expect(r.blinks).toBeGreaterThan(10);
-    expect(r).toEqual({ hex: '140d73a889391969', blinks: 171, words: 531413 });
+    expect(r).toEqual({ hex: 'e61ccdccd8102940', blinks: 180, words: 531467 });
   });
 });

@@ -89,6 +89,11 @@ const GENDER_NAMES = ['none', 'female', 'male'] as const;
  * floor(step * sampleHz / stepHz) increases, plus one at construction). Reads the simulation
  * only. In memory mode `toTrace()` returns the trace; in streaming mode (options.sink) lines are
  * written as they complete and `end()` writes the rest.
+ *
+ * A recorder attached to a running simulation (the app starts a new trace segment at a live
+ * configuration change) leaves out the gazes that started before it was attached: they were
+ * decided under the previous configuration, and the trace's config must be the one its gazes
+ * were decided under. A recorder made with the simulation (time 0) sees every gaze.
  */
 export class TraceRecorder {
   private readonly people = new Map<number, TracePerson>();
@@ -162,7 +167,8 @@ export class TraceRecorder {
         this.openGazes.set(e.gaze.id, e.gaze);
         return;
       case 'gaze-end': {
-        this.openGazes.delete(e.gaze.id);
+        // Only gazes whose start this recorder saw (a gaze's start event always comes first).
+        if (!this.openGazes.delete(e.gaze.id)) return;
         const g = roundGaze(e.gaze);
         this.counts.gazes++;
         if (this.writer) this.writer.gaze(g);

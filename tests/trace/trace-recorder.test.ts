@@ -132,6 +132,22 @@ describe('TraceRecorder', () => {
     expect(subject.profile).toEqual({ personality: 'introvert', glanceStyle: 'long' });
   });
 
+  it('a recorder attached mid-run (a new segment after a live edit) leaves out gazes that started before it', () => {
+    const sim = new FakeSim();
+    for (let i = 0; i < 30; i++) sim.step();
+    sim.events.emit({ type: 'gaze-start', gaze: gazeEvent(7, sim.time, sim.time + 2) });
+    const rec = new TraceRecorder(sim);
+    for (let i = 0; i < 30; i++) sim.step();
+    const old = gazeEvent(7, 0.5, 1.0);
+    old.endCause = 'elapsed';
+    sim.events.emit({ type: 'gaze-end', gaze: old });
+    sim.events.emit({ type: 'gaze-start', gaze: gazeEvent(8, sim.time, sim.time + 1) });
+    const fresh = gazeEvent(8, 1.0, 1.5);
+    fresh.endCause = 'elapsed';
+    sim.events.emit({ type: 'gaze-end', gaze: fresh });
+    expect(rec.toTrace().gazes.map((g) => g.id)).toEqual([8]);
+  });
+
   it('the same script gives the same bytes', () => {
     const a = new FakeSim();
     const ra = new TraceRecorder(a);

@@ -6,6 +6,8 @@
 #        bus stop shares, so this order), with the commands below, and print their wall time.
 # Bus stop (9 subjects, 900 s): every Table 1 cell with exposure >= 30 s within 5 pp of the paper's
 #   share; every such cell's mean duration (paper average given) within 15% of the paper's.
+#   Study 1's observations hold (the report's study1.holds: per quarter of the run, short-glancers' mean
+#   duration below long-glancers', their distinct targets per minute above).
 # Street (16 subjects, 600 s): Table 2 TVD <= 0.03; each row's mean duration within 10%;
 #   no duration outside the paper's min-max (the report's outsidePaperRange count).
 # Prints one line per target per seed (PASS/FAIL with the figures) and a summary; exit 1 if any FAIL.
@@ -56,6 +58,8 @@ for (const seed of seeds) for (const scene of scenes.split(/\s+/).filter(Boolean
     const badM = md.filter((c) => Math.abs(c.meanDurationRelDiff) > 0.15);
     const worstM = md.reduce((m, c) => Math.max(m, Math.abs(c.meanDurationRelDiff)), 0);
     line(badM.length === 0, scene, seed, 'Table 1 mean durations within 15%', `${md.length - badM.length}/${md.length} cells, worst ${(worstM * 100).toFixed(1)}%` + (badM.length ? `; off: ${badM.map((c) => `${c.zone}.${c.type} ${c.meanDurationS.toFixed(2)} s vs ${c.paperAvgS} s (n ${c.durationsCounted})`).join(', ')}` : ''));
+    const s1 = r.study1;
+    line(s1.holds === true, scene, seed, "Study 1's observations hold", s1.holds === null ? 'not computable (a glance style absent)' : s1.groups.short.windows.map((w, i) => { const l = s1.groups.long.windows[i]; return `w${i + 1} ${w.meanDurationS?.toFixed(1) ?? '-'}/${l.meanDurationS?.toFixed(1) ?? '-'} s ${w.meanDistinctPerMin?.toFixed(1) ?? '-'}/${l.meanDistinctPerMin?.toFixed(1) ?? '-'} per min`; }).join(', ') + ' (short/long)');
   } else {
     const t2 = r.table2;
     line(t2.tvd <= 0.03, scene, seed, 'Table 2 TVD <= 0.03', `TVD ${t2.tvd.toFixed(4)}`);

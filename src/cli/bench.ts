@@ -7,8 +7,14 @@
  * heap used, heap growth over many steps and pairs per agent (so that the work is seen to be
  * the same). With --json, one JSON object per line. Benchmarks, not tests: nothing here asserts.
  *
- * Timing: a warm-up, then --steps timed steps, each timed alone with performance.now; the median
- * is reported (the machine is shared, so the minimum and the 90th percentile are printed too).
+ * Timing: a warm-up, then timed steps, each timed alone with performance.now, at least --steps of
+ * them and for at least --min-seconds of wall time; the median is reported (the machine is shared,
+ * so the minimum and the 90th percentile are printed too). The time floor matters on a shared
+ * virtual machine, whose speed changes in spells of a fraction of a second to a few seconds (the
+ * same kernel measured 2.2 ms and 3.9 ms per step in alternate half-second windows of one
+ * process): a median over 50 steps is the median of one spell, one over several seconds is the
+ * typical step. The O(n^2) reference's steps are spread evenly through the same window, one
+ * between every few grid steps, so that the ratio compares the two under the same conditions.
  * Heap: process.memoryUsage().heapUsed after global.gc() (run with --expose-gc, as `npm run
  * bench` does), before and after --heap-steps more steps.
  */
@@ -22,7 +28,8 @@ const SPEC: Record<string, OptionSpec> = {
   agents: { type: 'string', describe: 'agents (perception) or people (full; see --size): one number or a comma list, each 1..1000000 (default 1000,10000,100000)' },
   size: { type: 'string', choices: ['people', 'subjects'], describe: 'what N counts in the full workload: people (subjects + passers-by, the default) or subjects' },
   json: { type: 'boolean', describe: 'one JSON object per line instead of a table' },
-  steps: { type: 'number', integer: true, min: 5, max: 100000, describe: 'timed steps per measurement (default 50 perception; full 60, 20 from 50,000 subjects)' },
+  steps: { type: 'number', integer: true, min: 5, max: 100000, describe: 'least timed steps per measurement (default 50 perception; full 60, 20 from 50,000 people)' },
+  'min-seconds': { type: 'number', min: 0, max: 600, describe: 'the timed steps of the whole step go on until this much wall time has passed too (default 3; at most 20,000 steps): the median then spans the machine\'s slow and fast spells' },
   warmup: { type: 'number', integer: true, min: 0, max: 100000, describe: 'untimed steps first (default 30 perception; full 120, 20 from 50,000 subjects)' },
   'heap-steps': { type: 'number', integer: true, min: 0, max: 1000000, describe: 'further steps over which heap growth is measured (default 1000; 300 perception and 60 full from 50,000; the issue\'s target is 10000)' },
   'reference-max': { type: 'number', integer: true, min: 0, max: 100000, describe: 'largest N for the O(n^2) reference (default 10000)' },
@@ -74,6 +81,45 @@ function time(steps: number, fn: () => void): number[] {
 }
 let lastCpuMsPerCall = 0;
 
+/** The most timed steps a --min-seconds window takes (a tiny N would otherwise take millions). */
+const MAX_WINDOW_STEPS = 20000;
+
+/**
+ * Times `fn` call by call, at least `minSteps` calls and until `minMs` of wall time have passed
+ * (at most MAX_WINDOW_STEPS calls). With `other`, also times `other.steps` calls of `other.fn`,
+ * spread evenly through the window: `minSteps` and `minMs` are split into that many rounds, each
+ * one call of `other.fn` and then its share of `fn`. `lastCpuMsPerCall` is that of `fn` alone.
+ */
+function timeWindow(minSteps: number, minMs: number, fn: () => void, other?: { steps: number; fn: () => void }): { samples: number[]; otherSamples: number[] } {
+  const rounds = other ? other.steps : 1;
+  const stepsPerRound = Math.ceil(minSteps / rounds);
+  const msPerRound = minMs / rounds;
+  const maxPerRound = Math.ceil(MAX_WINDOW_STEPS / rounds);
+  const samples: number[] = [];
+  const otherSamples: number[] = [];
+  let cpuUs = 0;
+  for (let r = 0; r < rounds; r++) {
+    if (other) {
+      const t0 = performance.now();
+      other.fn();
+      otherSamples.push(performance.now() - t0);
+    }
+    const c0 = process.cpuUsage();
+    const start = performance.now();
+    let k = 0;
+    while (k < maxPerRound && (k < stepsPerRound || performance.now() - start < msPerRound)) {
+      const t0 = performance.now();
+      fn();
+      samples.push(performance.now() - t0);
+      k++;
+    }
+    const c = process.cpuUsage(c0);
+    cpuUs += c.user + c.system;
+  }
+  lastCpuMsPerCall = cpuUs / 1000 / samples.length;
+  return { samples, otherSamples };
+}
+
 const r3 = (v: number) => Math.round(v * 1000) / 1000;
 const mb = (b: number) => Math.round((b / 1048576) * 100) / 100;
 
@@ -87,8 +133,30 @@ function runPerception(n: number, o: Options): Row {
     pairs = w.perceiveGrid();
   };
   for (let i = 0; i < o.warmup; i++) step();
-  // Whole step (motion, grid rebuild, all-pairs perception), and the parts alone.
-  const total = stats(time(o.steps, step));
+  // Whole step (motion, grid rebuild, all-pairs perception), with the reference's steps spread
+  // through the same window (each on the state the grid has just classified; it does not move
+  // anyone, so the grid's run is unchanged), then the parts alone.
+  const withReference = n <= o.referenceMax;
+  let refAgreed = 0;
+  let refCpuUs = 0;
+  const refStep = (): number => {
+    // Checked against the grid's classification of the same state (the grid's last step).
+    const gridPairsNow = pairs;
+    const gridCountsNow = w.counts.slice();
+    const c0 = process.cpuUsage();
+    const t0 = performance.now();
+    const rp = w.perceiveReference();
+    const dt = performance.now() - t0;
+    const c = process.cpuUsage(c0);
+    refCpuUs += c.user + c.system;
+    if (rp === gridPairsNow && sameCounts(w.counts, gridCountsNow)) refAgreed++;
+    return dt;
+  };
+  step();
+  if (withReference) w.perceiveReference();
+  const refTimes: number[] = [];
+  const window = timeWindow(o.steps, o.minSeconds * 1000, step, withReference ? { steps: o.referenceSteps, fn: () => { refTimes.push(refStep()); } } : undefined);
+  const total = stats(window.samples);
   const totalCpu = lastCpuMsPerCall;
   const perception = stats(time(o.steps, () => { pairs = w.perceiveGrid(); }));
   const rebuild = stats(time(o.steps, () => w.grid.rebuild(w.world)));
@@ -99,16 +167,9 @@ function runPerception(n: number, o: Options): Row {
   const query = stats(time(Math.max(5, Math.floor(o.steps / 5)), () => { pairs = w.perceiveIndex(); }));
   const queryAgrees = pairs === gridPairs && sameCounts(w.counts, gridCounts);
 
-  let reference: Stats | null = null;
-  let referenceAgrees: boolean | null = null;
-  let referenceCpu = 0;
-  if (n <= o.referenceMax) {
-    w.perceiveReference();
-    let refPairs = 0;
-    reference = stats(time(o.referenceSteps, () => { refPairs = w.perceiveReference(); }));
-    referenceCpu = lastCpuMsPerCall;
-    referenceAgrees = refPairs === gridPairs && sameCounts(w.counts, gridCounts);
-  }
+  const reference: Stats | null = withReference ? stats(refTimes) : null;
+  const referenceAgrees: boolean | null = withReference ? refAgreed === o.referenceSteps : null;
+  const referenceCpu = withReference ? refCpuUs / 1000 / o.referenceSteps : 0;
 
   const heapBefore = heapUsed();
   const heapSteps = o.heapSteps ?? (n >= 50000 ? 300 : 1000);
@@ -117,7 +178,7 @@ function runPerception(n: number, o: Options): Row {
   return {
     workload: 'perception',
     agents: n,
-    steps: o.steps,
+    steps: window.samples.length,
     msPerStepMedian: r3(total.median),
     msPerStepMin: r3(total.min),
     msPerStepP90: r3(total.p90),
@@ -157,7 +218,8 @@ function runFull(n: number, o: Options): Row {
   const steps = o.fullSteps ?? (big ? 20 : 60);
   const heapSteps = o.heapSteps ?? (big ? 60 : 1000);
   for (let i = 0; i < warmup; i++) step();
-  const s = stats(time(steps, step));
+  const timed = timeWindow(steps, o.minSeconds * 1000, step).samples;
+  const s = stats(timed);
   const cpu = lastCpuMsPerCall;
   const pop = w.people();
   const heapBefore = heapUsed();
@@ -171,7 +233,7 @@ function runFull(n: number, o: Options): Row {
     people: pop.people,
     subjects: pop.subjects,
     entities: pop.entities,
-    steps,
+    steps: timed.length,
     msPerStepMedian: r3(s.median),
     msPerStepMin: r3(s.min),
     msPerStepP90: r3(s.p90),
@@ -198,6 +260,8 @@ interface Options {
   heapSteps: number | undefined;
   referenceMax: number;
   referenceSteps: number;
+  /** Least wall time of the timed steps, seconds. */
+  minSeconds: number;
   seed: number;
   scene: string;
   /** What N counts in the full workload. */
@@ -230,6 +294,7 @@ function options(argv: string[]): Options | null {
     heapSteps: o['heap-steps'] as number | undefined,
     referenceMax: (o['reference-max'] as number | undefined) ?? 10000,
     referenceSteps: (o['reference-steps'] as number | undefined) ?? 10,
+    minSeconds: (o['min-seconds'] as number | undefined) ?? 3,
     seed: (o.seed as number | undefined) ?? 1,
     scene: (o.scene as string | undefined) ?? 'street',
     size: (o.size as 'people' | 'subjects' | undefined) ?? 'people',

@@ -460,6 +460,7 @@ export class IdleGazeSystem implements SimSystem {
    * perceived.
    */
   private tick(ctx: SimContext, s: number): void {
+    if (this.behaviour === 'model' && this.open[s] === 1 && this.perceptionUnread(ctx, s)) return;
     const set = this.set;
     const w = ctx.world;
     ctx.index.query(w, w.posX[s]!, w.posY[s]!, this.perception.social.rangeM, s, this.neighbours);
@@ -479,6 +480,24 @@ export class IdleGazeSystem implements SimSystem {
       this.decide(ctx, s);
     }
     this.storePerceived(s);
+  }
+
+  /**
+   * Whether nothing would ever read this tick's perception, so that the tick can skip it: the open
+   * gaze of `s` outlasts the next tick (no gaze end between the two decides from it), and
+   * watchfulness can cut the gaze neither now nor at the next tick (whose newcomers are those
+   * missing from this tick's perception). The next tick then perceives afresh and keeps its own,
+   * and the run is the same to the bit, with less work: such a tick takes no random draw and
+   * changes no state. Margins of one step: a tick or a gaze end happens at the first step at or
+   * after its time. (A live configuration change that turns watchfulness on or shortens a
+   * minimum right after a skipped tick finds newcomers against the tick before it.)
+   */
+  private perceptionUnread(ctx: SimContext, s: number): boolean {
+    const after = this.nextTick[s]! + ctx.dt;
+    if (!(ctx.world.gazeEnd[s]! >= after)) return false;
+    const wc = this.watch;
+    if (!(wc.enabled && (wc.higherArea || wc.closerZone))) return true;
+    return this.minEnd[s]! - 1e-9 > after;
   }
 
   /** Whether watchfulness may cut the open gaze of `s` now (enabled, some criterion on, past the type minimum). */

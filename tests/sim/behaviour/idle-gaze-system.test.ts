@@ -3,6 +3,11 @@ import { configWith } from '../../../src/sim/config/defaults';
 import type { GazeEvent, SimEvent } from '../../../src/sim/events/gaze-event';
 import { GazeMode } from '../../../src/sim/world/world';
 import { addObject, addPerson, gazeEvents, harness, type GazeHarness } from './gaze-test-world';
+import { IdleGazeSystem } from '../../../src/sim/behaviour/idle-gaze-system';
+import { getScene } from '../../../src/sim/scene/scene-registry';
+import { Simulation } from '../../../src/sim/simulation';
+import { runAndRecord } from '../../../src/trace/run-and-record';
+import { serializeTrace } from '../../../src/trace/trace-io';
 
 /** A street: a walking subject (female) heading +x, shops along its left, people and a car coming toward it. */
 function street(patch: unknown = {}, sceneExtra: Record<string, unknown> = {}): { h: GazeHarness; s: number } {
@@ -124,14 +129,59 @@ describe('IdleGazeSystem: the paper\'s idle-gaze behaviour for every subject', (
       queries++;
       query(...args);
     };
-    h.run(20);
+    // Ticks whose perception nothing reads skip their query (see the next test): count them.
+    const proto = IdleGazeSystem.prototype as unknown as { perceptionUnread: (...a: unknown[]) => boolean };
+    const unread = proto.perceptionUnread;
+    let skipped = 0;
+    proto.perceptionUnread = function (this: unknown, ...a: unknown[]) {
+      const r = unread.apply(this, a);
+      if (r) skipped++;
+      return r;
+    };
+    try {
+      h.run(20);
+    } finally {
+      proto.perceptionUnread = unread;
+    }
     const mine = starts(h.events).filter((g) => g.agent === w.uid[s]);
-    // One query per tick (4 Hz for 20 s, the first within the first interval), none at gaze ends,
-    // though many gazes started between ticks.
-    expect(queries).toBeGreaterThanOrEqual(79);
-    expect(queries).toBeLessThanOrEqual(80);
+    // One query per tick that perceives (4 Hz for 20 s, the first within the first interval), none
+    // at gaze ends, though many gazes started between ticks.
+    expect(queries + skipped).toBeGreaterThanOrEqual(79);
+    expect(queries + skipped).toBeLessThanOrEqual(80);
+    expect(queries).toBeGreaterThan(40);
     const between = mine.filter((g) => Math.abs(g.start * 4 - Math.round(g.start * 4)) > 1e-6 && g.reason === 'choice');
     expect(between.length).toBeGreaterThan(10);
+  });
+
+  it('a tick whose perception nothing would read skips it, and the run is the same to the byte as with every tick perceiving', () => {
+    const proto = IdleGazeSystem.prototype as unknown as { perceptionUnread: (...a: unknown[]) => boolean };
+    const unread = proto.perceptionUnread;
+    const run = (scene: string, seed: number, patch: Record<string, unknown>, skip: boolean) => {
+      let skipped = 0;
+      proto.perceptionUnread = skip
+        ? function (this: unknown, ...a: unknown[]) { const r = unread.apply(this, a); if (r) skipped++; return r; }
+        : () => false;
+      try {
+        const cfg = configWith({ ...patch, seed, scene, crowd: { subjects: scene === 'street' ? 16 : 9 } });
+        return { trace: serializeTrace(runAndRecord(new Simulation(cfg, getScene(scene)), 60)), skipped };
+      } finally {
+        proto.perceptionUnread = unread;
+      }
+    };
+    // Watchfulness on (the default: ticks before the gaze's type minimum skip) and off (every tick
+    // of a gaze that outlasts the next tick skips).
+    for (const [scene, seed, patch] of [
+      ['street', 5, {}],
+      ['busstop', 6, {}],
+      ['street', 7, { watchfulness: { enabled: false } }],
+      ['busstop', 8, { watchfulness: { enabled: false } }],
+    ] as const) {
+      const a = run(scene, seed, patch, true);
+      const b = run(scene, seed, patch, false);
+      expect(a.skipped, `${scene} ${seed}`).toBeGreaterThan(20);
+      expect(b.skipped).toBe(0);
+      expect(a.trace === b.trace, `${scene} seed ${seed}: traces differ`).toBe(true);
+    }
   });
 
   it('a gaze decided between ticks never picks an entity that left since the last tick', () => {

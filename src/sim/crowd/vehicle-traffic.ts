@@ -13,6 +13,10 @@ import { idmAccel } from './intelligent-driver';
 const QUEUE_CAP = 64;
 /** Harder braking a driver accepts to stop for people on a crossing, m/s^2. */
 const CROSSING_BRAKE_MPS2 = 4;
+/** Arrival time of a lane that has no cars (rate 0), seconds: never, and finite (state scans forbid NaN and infinities). */
+const NEVER_S = 1e15;
+/** nextCarAt before the lane's first step: its first slot's arrival is drawn then, so that construction draws nothing. */
+const UNSCHEDULED = -1;
 /** Distance of the stop line before a crossing, metres. */
 const STOP_LINE_M = 1.5;
 
@@ -20,8 +24,12 @@ const STOP_LINE_M = 1.5;
  * Cars and buses in their lanes. Each lane of each tile keeps its vehicles in a queue ordered from
  * the front (furthest along) to the back, so the leader of a vehicle is the one before it: nobody
  * overtakes, every vehicle keeps its distance by the Intelligent Driver Model, and the centre stays
- * on the lane's line. Cars arrive at the lane start by a Bernoulli draw per step (rate x dt, a
- * Poisson stream) and leave past the lane end. Buses arrive on the scene's timetable, stop with
+ * on the lane's line. Cars arrive at the lane start at the lane's rate and leave past the lane end.
+ * Arrivals `poisson` (both scenes): a Bernoulli draw per step with p = rate x dt, a Poisson stream,
+ * whose count over T seconds spreads by its square root (+-13% over ten minutes of the street's 6 a
+ * minute). Arrivals `stratified`: time is cut into slots of one mean gap (60 / rate seconds) and one
+ * car arrives in each slot, at a uniform point of it, so any stretch of T seconds brings rate x T
+ * cars give or take one (see data/README.md for what it did to the tables). Buses arrive on the scene's timetable, stop with
  * their centre at `stopX`, open the doors, dwell, close and leave. Vehicles stop at a crossing
  * when people are on it and they can still stop.
  */
@@ -34,6 +42,11 @@ export class VehicleTraffic {
   /** Car arrival probability per step for each scene car-lane entry, and its lane index. */
   private readonly carLane: Int32Array;
   private readonly carP: Float64Array;
+  /** Stratified arrivals: per tile x car-lane entry, the start of the current slot and the arrival time in it (seconds; UNSCHEDULED before the first step). */
+  private readonly stratified: boolean;
+  private readonly carGapS: Float64Array;
+  private readonly slotStart: Float64Array;
+  private readonly nextCarAt: Float64Array;
   private readonly nextBusAt: Float64Array;
   private readonly busLane: number;
   readonly timing: BusTiming;
@@ -54,6 +67,14 @@ export class VehicleTraffic {
     this.carLane = new Int32Array(cl.map((l) => layout.laneIndex.get(l.lane)!));
     this.carP = new Float64Array(cl.length);
     for (let i = 0; i < cl.length; i++) this.carP[i] = Math.min(1, (layout.plan.carRatePerMin[i]! / 60) * dt);
+    this.stratified = scene.vehicles.cars.arrivals === 'stratified';
+    this.carGapS = new Float64Array(cl.length);
+    for (let i = 0; i < cl.length; i++) {
+      const rate = layout.plan.carRatePerMin[i]!;
+      this.carGapS[i] = rate > 0 ? 60 / rate : NEVER_S;
+    }
+    this.slotStart = new Float64Array(T * cl.length);
+    this.nextCarAt = new Float64Array(T * cl.length).fill(UNSCHEDULED);
     const b = scene.vehicles.buses;
     this.busLane = b ? layout.laneIndex.get(b.lane)! : -1;
     this.nextBusAt = new Float64Array(T).fill(b ? b.firstAtS : 1e15) // 1e15 s: never (finite, so state scans stay clean);
@@ -193,10 +214,21 @@ export class VehicleTraffic {
           remove(s);
         }
       }
-      // Arrivals: cars by a Bernoulli draw per step, buses on the timetable.
+      // Arrivals: cars stratified in time (or by a Bernoulli draw per step), buses on the timetable.
       for (let i = 0; i < this.carLane.length; i++) {
         const lane = this.carLane[i]!, q = t * this.lanes + lane;
-        if (this.rng.next() < this.carP[i]!) this.pending[q] = Math.min(this.pending[q]! + 1, 3);
+        if (this.stratified) {
+          const j = t * this.carLane.length + i;
+          const gap = this.carGapS[i]!;
+          if (this.nextCarAt[j] === UNSCHEDULED) this.nextCarAt[j] = gap < NEVER_S ? gap * this.rng.next() : NEVER_S;
+          // At most one arrival per step (a slot is far longer than a step at any allowed rate but the highest).
+          if (time >= this.nextCarAt[j]!) {
+            this.pending[q] = Math.min(this.pending[q]! + 1, 3);
+            const start = this.slotStart[j]! + gap;
+            this.slotStart[j] = start;
+            this.nextCarAt[j] = start + gap * this.rng.next();
+          }
+        } else if (this.rng.next() < this.carP[i]!) this.pending[q] = Math.min(this.pending[q]! + 1, 3);
         if (this.pending[q]! > 0 && this.trySpawn(world, agents, t, lane, false, time)) this.pending[q]!--;
       }
       if (bus && time >= this.nextBusAt[t]!) {

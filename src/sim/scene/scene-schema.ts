@@ -197,7 +197,11 @@ const carsSchema = z
     widthM: lengthM,
     heightM: lengthM,
     speed: speedDistSchema,
-    lanes: z.array(z.object({ lane: idSchema, ratePerMin: z.number().min(0).max(600) }).strict()).describe('Poisson arrivals per lane at scale 1'),
+    lanes: z.array(z.object({ lane: idSchema, ratePerMin: z.number().min(0).max(600) }).strict()).describe('car arrivals per minute per lane at scale 1'),
+    arrivals: z
+      .enum(['poisson', 'stratified'])
+      .default('poisson')
+      .describe('how arrivals fall in time at that rate: poisson (a Bernoulli draw per step) or stratified (one per mean gap, at a uniform point in it)'),
     idm: idmSchema,
   })
   .strict();

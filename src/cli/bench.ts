@@ -63,30 +63,22 @@ function heapUsed(): number {
 }
 
 /**
- * Times `steps` calls of `fn` one by one, in wall-clock ms. Also keeps the process CPU time
- * (user + system) per call over the whole loop in `lastCpuMsPerCall`: on a shared machine the
- * wall clock includes time the process waited for a core, the CPU time does not.
+ * Process CPU time (user + system) per call of the last timed loop: on a shared machine the wall
+ * clock includes time the process waited for a core, the CPU time does not.
  */
-function time(steps: number, fn: () => void): number[] {
-  const out: number[] = new Array<number>(steps);
-  const c0 = process.cpuUsage();
-  for (let i = 0; i < steps; i++) {
-    const t0 = performance.now();
-    fn();
-    out[i] = performance.now() - t0;
-  }
-  const c = process.cpuUsage(c0);
-  lastCpuMsPerCall = (c.user + c.system) / 1000 / steps;
-  return out;
-}
 let lastCpuMsPerCall = 0;
 
-/** The most timed steps a --min-seconds window takes (a tiny N would otherwise take millions). */
+/** The most timed steps a --min-seconds window takes beyond --steps (a tiny N would otherwise take millions). */
 const MAX_WINDOW_STEPS = 20000;
+
+/** Times `steps` calls of `fn` one by one, in wall-clock ms (no time floor). */
+function time(steps: number, fn: () => void): number[] {
+  return timeWindow(steps, 0, fn).samples;
+}
 
 /**
  * Times `fn` call by call, at least `minSteps` calls and until `minMs` of wall time have passed
- * (at most MAX_WINDOW_STEPS calls). With `other`, also times `other.steps` calls of `other.fn`,
+ * (the time floor stops at MAX_WINDOW_STEPS calls). With `other`, also times `other.steps` calls of `other.fn`,
  * spread evenly through the window: `minSteps` and `minMs` are split into that many rounds, each
  * one call of `other.fn` and then its share of `fn`. `lastCpuMsPerCall` is that of `fn` alone.
  */
@@ -94,7 +86,7 @@ function timeWindow(minSteps: number, minMs: number, fn: () => void, other?: { s
   const rounds = other ? other.steps : 1;
   const stepsPerRound = Math.ceil(minSteps / rounds);
   const msPerRound = minMs / rounds;
-  const maxPerRound = Math.ceil(MAX_WINDOW_STEPS / rounds);
+  const maxPerRound = Math.ceil(Math.max(MAX_WINDOW_STEPS, minSteps) / rounds);
   const samples: number[] = [];
   const otherSamples: number[] = [];
   let cpuUs = 0;

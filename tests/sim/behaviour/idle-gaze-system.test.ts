@@ -20,6 +20,28 @@ function street(patch: unknown = {}, sceneExtra: Record<string, unknown> = {}): 
   addObject(w, 'car', 40, -4, { vx: -8 });
   return { h, s };
 }
+/**
+ * Runs `fn` with IdleGazeSystem's tick skip on (counted) or off (every tick perceives), and
+ * returns how many ticks skipped their perception.
+ */
+function withTickSkip(skip: boolean, fn: () => void): number {
+  const proto = IdleGazeSystem.prototype as unknown as { perceptionUnread: (...a: unknown[]) => boolean };
+  const unread = proto.perceptionUnread;
+  let skipped = 0;
+  proto.perceptionUnread = skip
+    ? function (this: unknown, ...a: unknown[]) {
+      const r = unread.apply(this, a);
+      if (r) skipped++;
+      return r;
+    }
+    : () => false;
+  try {
+    fn();
+  } finally {
+    proto.perceptionUnread = unread;
+  }
+  return skipped;
+}
 const ends = (ev: SimEvent[]) => gazeEvents(ev).filter((e) => e.type === 'gaze-end').map((e) => e.gaze);
 const starts = (ev: SimEvent[]) => gazeEvents(ev).filter((e) => e.type === 'gaze-start').map((e) => e.gaze);
 
@@ -130,19 +152,7 @@ describe('IdleGazeSystem: the paper\'s idle-gaze behaviour for every subject', (
       query(...args);
     };
     // Ticks whose perception nothing reads skip their query (see the next test): count them.
-    const proto = IdleGazeSystem.prototype as unknown as { perceptionUnread: (...a: unknown[]) => boolean };
-    const unread = proto.perceptionUnread;
-    let skipped = 0;
-    proto.perceptionUnread = function (this: unknown, ...a: unknown[]) {
-      const r = unread.apply(this, a);
-      if (r) skipped++;
-      return r;
-    };
-    try {
-      h.run(20);
-    } finally {
-      proto.perceptionUnread = unread;
-    }
+    const skipped = withTickSkip(true, () => h.run(20));
     const mine = starts(h.events).filter((g) => g.agent === w.uid[s]);
     // One query per tick that perceives (4 Hz for 20 s, the first within the first interval), none
     // at gaze ends, though many gazes started between ticks.
@@ -154,19 +164,13 @@ describe('IdleGazeSystem: the paper\'s idle-gaze behaviour for every subject', (
   });
 
   it('a tick whose perception nothing would read skips it, and the run is the same to the byte as with every tick perceiving', () => {
-    const proto = IdleGazeSystem.prototype as unknown as { perceptionUnread: (...a: unknown[]) => boolean };
-    const unread = proto.perceptionUnread;
     const run = (scene: string, seed: number, patch: Record<string, unknown>, skip: boolean) => {
-      let skipped = 0;
-      proto.perceptionUnread = skip
-        ? function (this: unknown, ...a: unknown[]) { const r = unread.apply(this, a); if (r) skipped++; return r; }
-        : () => false;
-      try {
+      let trace = '';
+      const skipped = withTickSkip(skip, () => {
         const cfg = configWith({ ...patch, seed, scene, crowd: { subjects: scene === 'street' ? 16 : 9 } });
-        return { trace: serializeTrace(runAndRecord(new Simulation(cfg, getScene(scene)), 60)), skipped };
-      } finally {
-        proto.perceptionUnread = unread;
-      }
+        trace = serializeTrace(runAndRecord(new Simulation(cfg, getScene(scene)), 60));
+      });
+      return { trace, skipped };
     };
     // Watchfulness on (the default: ticks before the gaze's type minimum skip) and off (every tick
     // of a gaze that outlasts the next tick skips).

@@ -131,10 +131,10 @@ export function updateStreet(cfg: SimConfig, t2: Table2Result, src: StreetSource
   normaliseMax(w, WALK_FALLBACKS);
   for (const d of WALK_FALLBACKS) if (want.fallback[d] <= 0) w[d] = 0;
   // Declined looks avert to the ground first (paper, Study 2, observation 2): that chance also
-  // feeds the Ground row, so it follows the ground factor, but stays at least 0.5 (ground remains
-  // the first choice of aversion).
+  // feeds the Ground row, so it follows the ground factor, but stays high enough that the ground
+  // remains the aversion's first choice (groundOnDeclineFloor).
   const fg = factor(want.fallback.ground, src.fallback.ground / tot, rate);
-  c.walking.fallback.groundOnDecline = r4(clamp(c.walking.fallback.groundOnDecline * fg, 0.5, 1));
+  c.walking.fallback.groundOnDecline = r4(clamp(c.walking.fallback.groundOnDecline * fg, groundOnDeclineFloor(w), 1));
   // Durations: scale the draw's average toward the paper's, within what the triangular draw can reach.
   for (const cat of ['sameGender', 'oppositeGender', 'shops', 'cars'] as const) {
     const row = t2.rows.find((x) => x.row === cat)!;
@@ -155,6 +155,25 @@ export function updateStreet(cfg: SimConfig, t2: Table2Result, src: StreetSource
     d.avgS = r4(next);
   }
   return c;
+}
+
+/**
+ * The least `groundOnDecline` g with which the ground stays the most likely direction of a gaze
+ * aversion (paper, Study 2, observation 2: the subjects' "first choice"), given the fallback
+ * weights w that pick the direction otherwise: P(ground) = g + (1 - g) w_ground / W must be at
+ * least P(d) = (1 - g) w_d / W for every other direction d (W the sum of the weights), that is
+ * g >= (w_max - w_ground) / (W + w_max - w_ground). Rounded up to 4 decimals, as the written value is.
+ */
+export function groundOnDeclineFloor(w: Record<(typeof WALK_FALLBACKS)[number], number>): number {
+  let total = 0;
+  let maxOther = 0;
+  for (const d of WALK_FALLBACKS) {
+    total += w[d];
+    if (d !== 'ground' && w[d] > maxOther) maxOther = w[d];
+  }
+  const lead = maxOther - w.ground;
+  if (!(total > 0) || lead <= 0) return 0;
+  return Math.ceil((lead / (total + lead)) * 1e4) / 1e4;
 }
 
 /** Distance of a street outcome: TVD plus a tenth of the mean relative error of the five mean durations. */

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { configWith } from '../../src/sim/config/defaults';
-import { busstopStart, factor, streetPatch, streetStart, triangularAvgRange, updateBusstop, updateStreet } from '../../src/report/calibration';
+import { busstopStart, factor, groundOnDeclineFloor, streetPatch, streetStart, triangularAvgRange, updateBusstop, updateStreet } from '../../src/report/calibration';
 import { paperTable2 } from '../../src/report/paper-tables';
 import { poolTable2 } from '../../src/report/pool-results';
 import { computeTable1 } from '../../src/report/table1-report';
@@ -34,6 +34,27 @@ function t2With(shares: Record<string, number>, means: Record<string, number> = 
 }
 
 describe('calibration update rules', () => {
+  it('groundOnDecline is kept at least at the floor where the ground is still the aversion\'s most likely direction, and not above what that needs', () => {
+    const pAversion = (g: number, w: Record<'ground' | 'ahead' | 'left' | 'right' | 'otherSide', number>) => {
+      const W = w.ground + w.ahead + w.left + w.right + w.otherSide;
+      return { ground: g + ((1 - g) * w.ground) / W, others: Math.max(w.ahead, w.left, w.right, w.otherSide) * (1 - g) / W };
+    };
+    for (const w of [
+      { ground: 0.0654, ahead: 1, left: 0.4086, right: 0.4087, otherSide: 0.0177 },
+      { ground: 0, ahead: 0.2, left: 1, right: 0.9, otherSide: 0.3 },
+      { ground: 0.5, ahead: 1, left: 0, right: 0, otherSide: 0 },
+    ]) {
+      const g = groundOnDeclineFloor(w);
+      const at = pAversion(g, w);
+      expect(at.ground).toBeGreaterThanOrEqual(at.others);
+      // 0.001 below the floor, another direction would be the more likely one.
+      const below = pAversion(g - 0.001, w);
+      expect(below.ground).toBeLessThan(below.others);
+    }
+    // Ground already the heaviest weight: no floor is needed.
+    expect(groundOnDeclineFloor({ ground: 1, ahead: 0.5, left: 0.2, right: 0.2, otherSide: 0.1 })).toBe(0);
+  });
+
   it('factor: target/measured, clamped to [1/3, 3], damped', () => {
     expect(factor(0.2, 0.1, 1, 0)).toBeCloseTo(2, 12);
     expect(factor(0.5, 0.01, 1, 0)).toBe(3);

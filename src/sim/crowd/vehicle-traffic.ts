@@ -25,11 +25,11 @@ const STOP_LINE_M = 1.5;
  * the front (furthest along) to the back, so the leader of a vehicle is the one before it: nobody
  * overtakes, every vehicle keeps its distance by the Intelligent Driver Model, and the centre stays
  * on the lane's line. Cars arrive at the lane start at the lane's rate and leave past the lane end.
- * Arrivals `poisson` (both scenes): a Bernoulli draw per step with p = rate x dt, a Poisson stream,
- * whose count over T seconds spreads by its square root (+-13% over ten minutes of the street's 6 a
- * minute). Arrivals `stratified`: time is cut into slots of one mean gap (60 / rate seconds) and one
- * car arrives in each slot, at a uniform point of it, so any stretch of T seconds brings rate x T
- * cars give or take one (see data/README.md for what it did to the tables). Buses arrive on the scene's timetable, stop with
+ * Arrivals `poisson` (the bus stop): a Bernoulli draw per step with p = rate x dt, a Poisson
+ * stream, whose count over T seconds spreads by its square root (+-13% over ten minutes of the
+ * street's 6 a minute). Arrivals `stratified` (the street): time is cut into slots of one mean gap
+ * (60 / rate seconds) and one car arrives in each slot, at a uniform point of it, so any stretch of
+ * T seconds brings rate x T cars give or take one (see data/README.md for what each did to the tables). Buses arrive on the scene's timetable, stop with
  * their centre at `stopX`, open the doors, dwell, close and leave. Vehicles stop at a crossing
  * when people are on it and they can still stop.
  */

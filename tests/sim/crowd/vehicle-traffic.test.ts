@@ -65,9 +65,12 @@ describe('VehicleTraffic: car arrivals at the lane rate', () => {
     expect(d).toBeLessThan(1.95 / Math.sqrt(offsets.length));
   });
 
-  it('poisson (the scenes\' choice) keeps the rate with a Poisson spread: counts over ten minutes vary from seed to seed', () => {
-    expect(getScene('street').vehicles.cars.arrivals).toBe('poisson');
+  it('the street\'s cars arrive stratified, the bus stop\'s by a Poisson stream (data/README.md says why)', () => {
+    expect(getScene('street').vehicles.cars.arrivals).toBe('stratified');
     expect(getScene('busstop').vehicles.cars.arrivals).toBe('poisson');
+  });
+
+  it('poisson keeps the rate with a Poisson spread: counts over ten minutes vary from seed to seed', () => {
     const counts = [11, 12, 13, 14, 15, 16, 17, 18].map((seed) => carArrivals(seed, 'poisson', 600).length);
     const mean = counts.reduce((a, b) => a + b, 0) / counts.length;
     // Expected 60 a run, sd sqrt(60) = 7.7: the mean of 8 within 3 standard errors (8.2).

@@ -134,10 +134,12 @@ describe('RealisationSystem: bit-identical results (golden digests)', () => {
     // behaviour kept gazes to their planned end and people got per-flow stream keys; and again,
     // with realisation's rewrite (issue 8, round 1) still bit-identical (the scripted digest above
     // and realisation-reference.test.ts hold it), after upstream changes: crowd avoidance at 15 Hz,
-    // perception reused at gaze ends, stratified profiles and decision draws, recalibration.
+    // perception reused at gaze ends, stratified profiles and decision draws, recalibration; and
+    // again (realisation unchanged) after the street's cars arrived stratified and both scenes were
+    // recalibrated (the street under the ground-on-decline floor).
     // Re-record it only for such upstream changes, never for a change in src/sim/realisation.
     const r = streetDigest();
     expect(r.blinks).toBeGreaterThan(10);
-    expect(r).toEqual({ hex: 'e61ccdccd8102940', blinks: 180, words: 531467 });
+    expect(r).toEqual({ hex: '7ec874d9ddd12777', blinks: 192, words: 531539 });
   });
 });

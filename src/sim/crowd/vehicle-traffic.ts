@@ -29,8 +29,9 @@ const STOP_LINE_M = 1.5;
  * stream, whose count over T seconds spreads by its square root (+-13% over ten minutes of the
  * street's 6 a minute). Arrivals `stratified` (the street): time is cut into slots of one mean gap
  * (60 / rate seconds) and one car arrives in each slot, at a uniform point of it, so any stretch of
- * T seconds brings rate x T cars give or take one (see data/README.md for what each did to the tables). Buses arrive on the scene's timetable, stop with
- * their centre at `stopX`, open the doors, dwell, close and leave. Vehicles stop at a crossing
+ * T seconds brings rate x T cars give or take one (see data/README.md for what each did to the
+ * tables). Buses arrive on the scene's timetable, stop with their centre at `stopX`, open the
+ * doors, dwell, close and leave. Vehicles stop at a crossing
  * when people are on it and they can still stop.
  */
 export class VehicleTraffic {
@@ -42,8 +43,9 @@ export class VehicleTraffic {
   /** Car arrival probability per step for each scene car-lane entry, and its lane index. */
   private readonly carLane: Int32Array;
   private readonly carP: Float64Array;
-  /** Stratified arrivals: per tile x car-lane entry, the start of the current slot and the arrival time in it (seconds; UNSCHEDULED before the first step). */
+  /** Whether the scene's cars arrive stratified (else a Bernoulli draw per step, carP). */
   private readonly stratified: boolean;
+  /** Stratified: the slot length (mean gap, seconds) of each car-lane entry; per tile x entry, the current slot's start and its arrival time (seconds; UNSCHEDULED before the first step). */
   private readonly carGapS: Float64Array;
   private readonly slotStart: Float64Array;
   private readonly nextCarAt: Float64Array;

@@ -73,29 +73,25 @@ const MAX_WINDOW_STEPS = 20000;
 
 /** Times `steps` calls of `fn` one by one, in wall-clock ms (no time floor). */
 function time(steps: number, fn: () => void): number[] {
-  return timeWindow(steps, 0, fn).samples;
+  return timeWindow(steps, 0, fn);
 }
 
 /**
  * Times `fn` call by call, at least `minSteps` calls and until `minMs` of wall time have passed
- * (the time floor stops at MAX_WINDOW_STEPS calls). With `other`, also times `other.steps` calls of `other.fn`,
- * spread evenly through the window: `minSteps` and `minMs` are split into that many rounds, each
- * one call of `other.fn` and then its share of `fn`. `lastCpuMsPerCall` is that of `fn` alone.
+ * (the time floor stops at MAX_WINDOW_STEPS calls), and returns the samples. With `other`, also
+ * makes `other.steps` calls of `other.fn` (which times itself), spread evenly through the window:
+ * `minSteps` and `minMs` are split into that many rounds, each one call of `other.fn` and then its
+ * share of `fn`. `lastCpuMsPerCall` is that of `fn` alone.
  */
-function timeWindow(minSteps: number, minMs: number, fn: () => void, other?: { steps: number; fn: () => void }): { samples: number[]; otherSamples: number[] } {
+function timeWindow(minSteps: number, minMs: number, fn: () => void, other?: { steps: number; fn: () => void }): number[] {
   const rounds = other ? other.steps : 1;
   const stepsPerRound = Math.ceil(minSteps / rounds);
   const msPerRound = minMs / rounds;
   const maxPerRound = Math.ceil(Math.max(MAX_WINDOW_STEPS, minSteps) / rounds);
   const samples: number[] = [];
-  const otherSamples: number[] = [];
   let cpuUs = 0;
   for (let r = 0; r < rounds; r++) {
-    if (other) {
-      const t0 = performance.now();
-      other.fn();
-      otherSamples.push(performance.now() - t0);
-    }
+    other?.fn();
     const c0 = process.cpuUsage();
     const start = performance.now();
     let k = 0;
@@ -109,7 +105,7 @@ function timeWindow(minSteps: number, minMs: number, fn: () => void, other?: { s
     cpuUs += c.user + c.system;
   }
   lastCpuMsPerCall = cpuUs / 1000 / samples.length;
-  return { samples, otherSamples };
+  return samples;
 }
 
 const r3 = (v: number) => Math.round(v * 1000) / 1000;
@@ -148,7 +144,7 @@ function runPerception(n: number, o: Options): Row {
   if (withReference) w.perceiveReference();
   const refTimes: number[] = [];
   const window = timeWindow(o.steps, o.minSeconds * 1000, step, withReference ? { steps: o.referenceSteps, fn: () => { refTimes.push(refStep()); } } : undefined);
-  const total = stats(window.samples);
+  const total = stats(window);
   const totalCpu = lastCpuMsPerCall;
   const perception = stats(time(o.steps, () => { pairs = w.perceiveGrid(); }));
   const rebuild = stats(time(o.steps, () => w.grid.rebuild(w.world)));
@@ -170,7 +166,7 @@ function runPerception(n: number, o: Options): Row {
   return {
     workload: 'perception',
     agents: n,
-    steps: window.samples.length,
+    steps: window.length,
     msPerStepMedian: r3(total.median),
     msPerStepMin: r3(total.min),
     msPerStepP90: r3(total.p90),
@@ -210,7 +206,7 @@ function runFull(n: number, o: Options): Row {
   const steps = o.fullSteps ?? (big ? 20 : 60);
   const heapSteps = o.heapSteps ?? (big ? 60 : 1000);
   for (let i = 0; i < warmup; i++) step();
-  const timed = timeWindow(steps, o.minSeconds * 1000, step).samples;
+  const timed = timeWindow(steps, o.minSeconds * 1000, step);
   const s = stats(timed);
   const cpu = lastCpuMsPerCall;
   const pop = w.people();

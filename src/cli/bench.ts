@@ -16,8 +16,10 @@
  * typical step. The O(n^2) reference's steps are spread evenly through the same window, one
  * between every few grid steps, so that the ratio compares the two under the same conditions.
  * Heap: process.memoryUsage().heapUsed after global.gc() (run with --expose-gc, as `npm run
- * bench` does), before and after --heap-steps more steps.
+ * bench` does), before and after --heap-steps more steps. A flat heap can hide short-lived garbage,
+ * so the bytes allocated per step are printed too (see allocatedPerCall).
  */
+import { getHeapStatistics } from 'node:v8';
 import { parseArgs, usageText, UsageError, type OptionSpec } from './cli-args';
 import { FullWorkload } from '../bench/full-workload';
 import { PerceptionWorkload } from '../bench/perception-workload';
@@ -60,6 +62,31 @@ function heapUsed(): number {
     gc();
   }
   return process.memoryUsage().heapUsed;
+}
+
+/** The most steps over which allocation per step is measured. */
+const ALLOC_STEPS = 200;
+
+/**
+ * Bytes allocated on the JS heap by one call of `fn`: the median, over `calls` calls, of the rise
+ * of V8's used heap size across the call, less the median rise across no call at all (what
+ * reading the heap size allocates). A call during which a garbage collection ran shows a fall and
+ * is left out. Typed-array contents live outside the JS heap: what this counts is objects, arrays,
+ * strings and the boxed doubles V8 makes where a number leaves optimised code.
+ */
+function allocatedPerCall(calls: number, fn: () => void): number {
+  const base: number[] = [];
+  const rise: number[] = [];
+  for (let i = 0; i < calls; i++) {
+    const a = getHeapStatistics().used_heap_size;
+    const b = getHeapStatistics().used_heap_size;
+    fn();
+    const c = getHeapStatistics().used_heap_size;
+    if (b >= a) base.push(b - a);
+    if (c >= b) rise.push(c - b);
+  }
+  if (rise.length === 0 || base.length === 0) return 0;
+  return Math.max(0, stats(rise).median - stats(base).median);
 }
 
 /**
@@ -163,6 +190,7 @@ function runPerception(n: number, o: Options): Row {
   const heapSteps = o.heapSteps ?? (n >= 50000 ? 300 : 1000);
   for (let i = 0; i < heapSteps; i++) step();
   const heapAfter = heapUsed();
+  const allocBytes = allocatedPerCall(Math.min(ALLOC_STEPS, Math.max(heapSteps, 20)), step);
   return {
     workload: 'perception',
     agents: n,
@@ -185,6 +213,7 @@ function runPerception(n: number, o: Options): Row {
     heapUsedMB: mb(heapAfter),
     heapSteps,
     heapGrowthKB: Math.round((heapAfter - heapBefore) / 1024),
+    allocatedKBPerStep: Math.round(allocBytes / 102.4) / 10,
   };
 }
 
@@ -213,6 +242,7 @@ function runFull(n: number, o: Options): Row {
   const heapBefore = heapUsed();
   for (let i = 0; i < heapSteps; i++) step();
   const heapAfter = heapUsed();
+  const allocBytes = allocatedPerCall(Math.min(ALLOC_STEPS, Math.max(heapSteps, 20)), step);
   return {
     workload: 'full',
     scene: w.scene,
@@ -233,6 +263,7 @@ function runFull(n: number, o: Options): Row {
     heapUsedMB: mb(heapAfter),
     heapSteps,
     heapGrowthKB: Math.round((heapAfter - heapBefore) / 1024),
+    allocatedKBPerStep: Math.round(allocBytes / 102.4) / 10,
   };
 }
 
@@ -307,6 +338,7 @@ const COLUMNS: [string, string][] = [
   ['heapUsedMB', 'heap MB'],
   ['heapGrowthKB', 'growth KB'],
   ['heapSteps', 'over steps'],
+  ['allocatedKBPerStep', 'alloc KB/step'],
 ];
 
 function printTable(rows: Row[]): void {
@@ -355,7 +387,7 @@ function main(argv: string[]): number {
     printTable(rows.filter((r) => r.workload !== 'full-scaling'));
     const sc = rows.find((r) => r.workload === 'full-scaling');
     if (sc) process.stdout.write(`\nfull: cost per person ${String(sc.usPerPersonFrom)} us at ${String(sc.fromPeople)} people -> ${String(sc.usPerPersonTo)} us at ${String(sc.toPeople)} people: x${String(sc.costPerPersonGrowth)}\n`);
-    process.stdout.write(`\nperception: N agents at 0.1/m^2, 1.3 m/s, pairs within 7.6 m classified into ${PAIR_CLASSES} zone x view classes (blind cones dropped); ms/step = motion + grid rebuild + all-pairs kernel; query-path = the same via NeighbourIndex.query per agent; O(n^2) ref = BruteForceIndex (N <= ${o.referenceMax}).\nfull: Simulation of scene ${o.scene} with N ${o.size === 'people' ? 'people (subjects chosen so that the planned crowd is N)' : 'subjects'} at 60 Hz, everything on. cpu ms = process CPU time per step (mean), immune to waiting for a core on a shared machine; heap after global.gc().\n`);
+    process.stdout.write(`\nperception: N agents at 0.1/m^2, 1.3 m/s, pairs within 7.6 m classified into ${PAIR_CLASSES} zone x view classes (blind cones dropped); ms/step = motion + grid rebuild + all-pairs kernel; query-path = the same via NeighbourIndex.query per agent; O(n^2) ref = BruteForceIndex (N <= ${o.referenceMax}).\nfull: Simulation of scene ${o.scene} with N ${o.size === 'people' ? 'people (subjects chosen so that the planned crowd is N)' : 'subjects'} at 60 Hz, everything on. cpu ms = process CPU time per step (mean), immune to waiting for a core on a shared machine; heap after global.gc(); alloc KB/step = median JS-heap bytes allocated by one step (garbage included).\n`);
   }
   return 0;
 }

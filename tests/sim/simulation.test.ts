@@ -14,6 +14,25 @@ function digest(w: World): string {
 }
 
 describe('Simulation', () => {
+  it('listeners only observe: the run is the same to the bit with or without them (events are built only for listeners)', () => {
+    for (const scene of ['street', 'busstop']) {
+      const cfg = configWith({ seed: 5, scene });
+      const quiet = new Simulation(cfg, getScene(scene));
+      const heard = new Simulation(cfg, getScene(scene));
+      const counts: Record<string, number> = {};
+      heard.on((e) => { counts[e.type] = (counts[e.type] ?? 0) + 1; });
+      for (let i = 0; i < 20 * cfg.stepHz; i++) {
+        quiet.step();
+        heard.step();
+      }
+      expect(digest(heard.world)).toBe(digest(quiet.world));
+      // The listened run really emitted what the quiet one skipped building.
+      expect(counts['gaze-start']).toBeGreaterThan(20);
+      expect(counts['gaze-end']).toBeGreaterThan(20);
+      expect(counts.blink).toBeGreaterThan(5);
+    }
+  });
+
   it('steps at a fixed rate in simulated time', () => {
     const sim = new Simulation(configWith({ scene: 'street' }), getScene('street'));
     sim.runFor(2);

@@ -1,7 +1,7 @@
 import type { NeighbourBuffer } from '../spatial/neighbour-index';
 import { Zone, sensedSocially, zoneOf, type SocialPerceptionParams } from '../perception/social-perception';
 import { View, viewClassOf, type VisualFieldParams } from '../perception/visual-field';
-import { dcos, dsin } from '../math/det-math';
+import { dcos, dsin, dsincos } from '../math/det-math';
 import type { World } from '../world/world';
 import { attentionArea } from './attention-areas';
 
@@ -148,6 +148,9 @@ export interface PerceptionParams {
   approachSpeedMps: number;
 }
 
+/** Scratch of perceive: cos and sin of the body yaw, then of the head yaw. */
+const SINCOS = new Float64Array(4);
+
 /**
  * Fills `out` with every entity the subject in `subject` perceives, socially or visually, from
  * the neighbour slots in `neighbours` (ascending, the subject itself excluded by the query).
@@ -161,6 +164,7 @@ export interface PerceptionParams {
  * is the plain composition of those functions; tests hold the two equal.
  */
 export function perceive(world: World, subject: number, neighbours: NeighbourBuffer, p: PerceptionParams, out: PerceivedSet): void {
+  const sc = SINCOS;
   out.clear();
   out.ensureCapacity(neighbours.count);
   const posX = world.posX;
@@ -174,12 +178,12 @@ export function perceive(world: World, subject: number, neighbours: NeighbourBuf
   const sy = posY[subject]!;
   const svx = velX[subject]!;
   const svy = velY[subject]!;
-  const body = world.bodyYaw[subject]!;
-  const fx = dcos(body);
-  const fy = dsin(body);
-  const head = world.headWorldYaw(subject);
-  const hx = dcos(head);
-  const hy = dsin(head);
+  dsincos(world.bodyYaw[subject]!, sc, 0);
+  dsincos(world.headWorldYaw(subject), sc, 2);
+  const fx = sc[0]!;
+  const fy = sc[1]!;
+  const hx = sc[2]!;
+  const hy = sc[3]!;
   const sp = p.social;
   const intimateM = sp.intimateM;
   const personalM = sp.personalM;

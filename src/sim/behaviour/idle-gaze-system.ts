@@ -1,5 +1,5 @@
 import { ZONE_NAMES, type FallbackConfig, type SimConfig } from '../config/config-schema';
-import type { GazeEndCause, GazeEvent, GazeReason, Situation } from '../events/gaze-event';
+import { copyGaze, type GazeEndCause, type GazeEvent, type GazeReason, type Situation } from '../events/gaze-event';
 import { PerceivedSet, perceive, selectPotentialTargets, type PerceptionParams } from '../attention/potential-targets';
 import { socialPerceptionParams } from '../perception/social-perception';
 import { visualFieldParams } from '../perception/visual-field';
@@ -11,7 +11,7 @@ import { StratifiedDraws, StratifiedRng } from '../decision/stratified-draws';
 import { GazeMemory } from '../decision/memory';
 import { choiceProfiles, drawProfile, profileIndex, type ChoiceProfile } from '../decision/profile';
 import { DIRECTION_AREA, DIRECTION_ZONE, findInterrupter, interrupts } from '../decision/watchfulness';
-import { dcos, DEG, datan2, dsin } from '../math/det-math';
+import { dcos, DEG, datan2, dsin, dsincos } from '../math/det-math';
 import { uniform, type Rng } from '../random/rng-streams';
 import type { SimContext, SimSystem } from '../sim-context';
 import { NeighbourBuffer } from '../spatial/neighbour-index';
@@ -78,7 +78,8 @@ const FACE_UNSET = 1e30;
  * entity or a random direction, up included, for uniform(randomGaze.minS, maxS) seconds).
  *
  * Per-agent state lives in typed arrays indexed by slot and is re-initialised when the slot's uid
- * changes. The steady state allocates nothing per tick; events allocate their GazeEvent objects.
+ * changes. Each slot's gaze record is reused gaze after gaze; events (only built while someone
+ * listens) carry copies.
  */
 export class IdleGazeSystem implements SimSystem {
   private situation: Situation;
@@ -135,11 +136,16 @@ export class IdleGazeSystem implements SimSystem {
   private exposure = new Float64Array(0);
   private prevCount = new Int32Array(0);
   private prev: Int32Array[] = [];
+  /** The open gaze of each slot (its pooled record), or null between gazes. */
   private gazes: (GazeEvent | null)[] = [];
+  /** Per slot, the gaze record reused gaze after gaze (created at the slot's first gaze); see record(). */
+  private pool: (GazeEvent | null)[] = [];
   private rngs: (Rng | null)[] = [];
   private readonly log = new DecisionLog();
 
   private nextGazeId = 1;
+  /** Scratch for dsincos: cos, sin. */
+  private readonly sincos = new Float64Array(2);
   private readonly neighbours = new NeighbourBuffer(256);
   private readonly set = new PerceivedSet(64);
   private readonly choice = emptyChoice();
@@ -270,6 +276,7 @@ export class IdleGazeSystem implements SimSystem {
     for (let k = this.cap; k < c; k++) {
       this.prev.push(new Int32Array(32));
       this.gazes.push(null);
+      this.pool.push(null);
       this.rngs.push(null);
     }
     this.memory.ensure(c);
@@ -644,28 +651,32 @@ export class IdleGazeSystem implements SimSystem {
     w.gazeTarget[s] = e;
     this.tgtSlot[s] = e;
     this.tgtUid[s] = set.uid[i]!;
-    const body = w.bodyYaw[s]!;
-    const fx = dcos(body);
-    const fy = dsin(body);
+    const sc = this.sincos;
+    dsincos(w.bodyYaw[s]!, sc, 0);
+    const fx = sc[0]!;
+    const fy = sc[1]!;
     const dx = set.dx[i]!;
     const dy = set.dy[i]!;
     // Bearing from the body facing, positive to the left (counter-clockwise).
     const bearingDeg = set.distM[i]! > 0 ? datan2(fx * dy - fy * dx, fx * dx + fy * dy) / DEG : 0;
-    this.begin(ctx, s, durS, {
-      direction: 'entity',
-      targetId: set.uid[i]!,
-      targetKind: ENTITY_KINDS[set.kind[i]!] ?? null,
-      targetType: this.table.names[set.type[i]!]!,
-      zone: ZONE_NAMES[set.zone[i]!] ?? null,
-      area: set.area[i] as 1 | 2 | 3,
-      distanceM: set.distM[i]!,
-      bearingDeg,
-      farSide: w.has(e, FL.farSide),
-      reason,
-      choiceP,
-      lookP,
-      targetPoint: [w.posX[e]!, w.posY[e]!, w.lookH[e]!],
-    });
+    const g = this.record(s);
+    g.direction = 'entity';
+    g.targetId = set.uid[i]!;
+    g.targetKind = ENTITY_KINDS[set.kind[i]!] ?? null;
+    g.targetType = this.table.names[set.type[i]!]!;
+    g.zone = ZONE_NAMES[set.zone[i]!] ?? null;
+    g.area = set.area[i] as 1 | 2 | 3;
+    g.distanceM = set.distM[i]!;
+    g.bearingDeg = bearingDeg;
+    g.farSide = w.has(e, FL.farSide);
+    g.reason = reason;
+    g.choiceP = choiceP;
+    g.lookP = lookP;
+    const tp = g.targetPoint;
+    tp[0] = w.posX[e]!;
+    tp[1] = w.posY[e]!;
+    tp[2] = w.lookH[e]!;
+    this.begin(ctx, s, durS, g);
   }
 
   private startDirectionGaze(ctx: SimContext, s: number, mode: number, durS: number, reason: GazeReason): void {
@@ -676,44 +687,64 @@ export class IdleGazeSystem implements SimSystem {
     this.tgtUid[s] = 0;
     this.refreshPoint(w, s);
     const name = GAZE_MODE_NAMES[mode]!;
-    this.begin(ctx, s, durS, {
-      direction: name,
-      targetId: null,
-      targetKind: null,
-      targetType: name,
-      zone: null,
-      area: null,
-      distanceM: null,
-      bearingDeg: null,
-      farSide: mode === GM.otherSide,
-      reason,
-      choiceP: null,
-      lookP: null,
-      targetPoint: [w.gazePointX[s]!, w.gazePointY[s]!, w.gazePointH[s]!],
-    });
+    const g = this.record(s);
+    g.direction = name;
+    g.targetId = null;
+    g.targetKind = null;
+    g.targetType = name;
+    g.zone = null;
+    g.area = null;
+    g.distanceM = null;
+    g.bearingDeg = null;
+    g.farSide = mode === GM.otherSide;
+    g.reason = reason;
+    g.choiceP = null;
+    g.lookP = null;
+    const tp = g.targetPoint;
+    tp[0] = w.gazePointX[s]!;
+    tp[1] = w.gazePointY[s]!;
+    tp[2] = w.gazePointH[s]!;
+    this.begin(ctx, s, durS, g);
   }
 
-  private begin(ctx: SimContext, s: number, durS: number, g: Omit<GazeEvent, 'id' | 'agent' | 'situation' | 'start' | 'end' | 'plannedS' | 'endCause' | 'candidates'>): void {
+  /**
+   * The gaze record of slot `s`, reused gaze after gaze so that a gaze allocates nothing: it never
+   * leaves the system (events and inspection get copies). Created with every field in GazeEvent's
+   * order, so that all records share one shape.
+   */
+  private record(s: number): GazeEvent {
+    let g = this.pool[s]!;
+    if (g === null) {
+      g = {
+        id: 0, agent: 0, situation: this.situation, start: 0, end: 0, plannedS: 0,
+        direction: 'ahead', targetId: null, targetKind: null, targetType: '', zone: null, area: null,
+        distanceM: null, bearingDeg: null, farSide: false, reason: 'choice', choiceP: null, lookP: null,
+        targetPoint: [0, 0, 0], endCause: null, candidates: 0,
+      };
+      this.pool[s] = g;
+    }
+    return g;
+  }
+
+  /** Opens the gaze `g` (the slot's record, its target fields filled) for `durS` seconds from now. */
+  private begin(ctx: SimContext, s: number, durS: number, g: GazeEvent): void {
     const w = ctx.world;
     const subject = this.role[s] === Role.subject;
-    const gaze: GazeEvent = {
-      id: subject ? this.nextGazeId++ : 0,
-      agent: w.uid[s]!,
-      situation: this.situation,
-      start: ctx.time,
-      end: ctx.time + durS,
-      plannedS: durS,
-      ...g,
-      endCause: null,
-      candidates: this.set.potentialCount,
-    };
-    w.gazeStart[s] = gaze.start;
-    w.gazeEnd[s] = gaze.end;
-    this.minEnd[s] = gaze.start;
+    g.id = subject ? this.nextGazeId++ : 0;
+    g.agent = w.uid[s]!;
+    g.situation = this.situation;
+    g.start = ctx.time;
+    g.end = ctx.time + durS;
+    g.plannedS = durS;
+    g.endCause = null;
+    g.candidates = this.set.potentialCount;
+    w.gazeStart[s] = g.start;
+    w.gazeEnd[s] = g.end;
+    this.minEnd[s] = g.start;
     this.expType[s] = NO_TYPE;
     this.open[s] = 1;
-    this.gazes[s] = gaze;
-    if (subject) ctx.events.emit({ type: 'gaze-start', gaze: { ...gaze, targetPoint: [...gaze.targetPoint] } });
+    this.gazes[s] = g;
+    if (subject && ctx.events.size > 0) ctx.events.emit({ type: 'gaze-start', gaze: copyGaze(g) });
   }
 
   /** Ends the open gaze of `s` at `endS` with `cause`; a looked-at entity is remembered for the memory span. */
@@ -729,10 +760,11 @@ export class IdleGazeSystem implements SimSystem {
     const t = this.expType[s]!;
     if (t !== NO_TYPE && this.sUid[s] !== 0) this.exposure[s * MAX_TYPES + t]! += endS - g.start;
     this.expType[s] = NO_TYPE;
-    if (this.role[s] === Role.subject) ctx.events.emit({ type: 'gaze-end', gaze: g });
+    if (this.role[s] === Role.subject && ctx.events.size > 0) ctx.events.emit({ type: 'gaze-end', gaze: copyGaze(g) });
   }
 
   private emitExposure(ctx: SimContext, s: number): void {
+    if (ctx.events.size === 0) return;
     const exposureS: Record<string, number> = {};
     const names = this.table.names;
     for (let t = 0; t < names.length; t++) exposureS[names[t]!] = this.exposure[s * MAX_TYPES + t]!;
@@ -768,8 +800,10 @@ export class IdleGazeSystem implements SimSystem {
     // Equal yaws, and for zero the same sign (dsin(-0) is -0), give the cached values.
     if (body !== cached || (body === 0 && 1 / body !== 1 / cached)) {
       this.faceYaw[s] = body;
-      this.faceCos[s] = dcos(body);
-      this.faceSin[s] = dsin(body);
+      const sc = this.sincos;
+      dsincos(body, sc, 0);
+      this.faceCos[s] = sc[0]!;
+      this.faceSin[s] = sc[1]!;
     }
     const fx = this.faceCos[s]!;
     const fy = this.faceSin[s]!;
@@ -859,7 +893,7 @@ export class IdleGazeSystem implements SimSystem {
       situation: this.situation,
       behaviour: this.behaviour,
       profile: { personality: pi >= 2 ? 'extrovert' : 'introvert', glanceStyle: (pi & 1) === 1 ? 'short' : 'long', gender },
-      gaze: g ? { ...g, targetPoint: [...g.targetPoint] } : null,
+      gaze: g ? copyGaze(g) : null,
       remainingS: g ? Math.max(0, g.end - ctx.time) : 0,
       nextTickS: this.nextTick[slot]!,
       targets,

@@ -1,4 +1,4 @@
-import { dcos, dsin } from '../math/det-math';
+import { dsincos } from '../math/det-math';
 import { Flag, GazeMode, type World } from '../world/world';
 import type { CrowdAgents } from './crowd-agents';
 
@@ -25,12 +25,12 @@ export function applyFacingGaze(world: World, agents: CrowdAgents, from = 0): vo
 export function faceAhead(world: World, agents: CrowdAgents, i: number): void {
   const f = world.flags[i]!;
   if ((f & NEED) !== NEED || (f & SUBJECT) !== 0) return;
-  const { trigYaw, trigCos, trigSin } = agents;
+  const { trigYaw, trigCS } = agents;
   const yaw = world.bodyYaw[i]!;
-  if (trigYaw[i] !== yaw) { trigYaw[i] = yaw; trigCos[i] = dcos(yaw); trigSin[i] = dsin(yaw); }
+  if (trigYaw[i] !== yaw) { trigYaw[i] = yaw; dsincos(yaw, trigCS, 2 * i); }
   world.gazeMode[i] = AHEAD;
   world.gazeTarget[i] = -1;
-  world.gazePointX[i] = world.posX[i]! + AHEAD_M * trigCos[i]!;
-  world.gazePointY[i] = world.posY[i]! + AHEAD_M * trigSin[i]!;
+  world.gazePointX[i] = world.posX[i]! + AHEAD_M * trigCS[2 * i]!;
+  world.gazePointY[i] = world.posY[i]! + AHEAD_M * trigCS[2 * i + 1]!;
   world.gazePointH[i] = world.lookH[i]!;
 }

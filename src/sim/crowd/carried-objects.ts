@@ -1,4 +1,4 @@
-import { dcos, dsin } from '../math/det-math';
+import { dsincos } from '../math/det-math';
 import { Kind } from '../world/entity-kind';
 import { Flag, type World } from '../world/world';
 import { CrowdAgents, Posture, Role } from './crowd-agents';
@@ -21,13 +21,13 @@ export function followOwners(world: World, agents: CrowdAgents, from = 0): void 
 /** followOwners for slot `i` alone (nothing unless it holds a live carried object with a live owner). */
 export function followOwner(world: World, agents: CrowdAgents, i: number): void {
   const { posX, posY, bodyYaw } = world;
-  const { trigYaw, trigCos, trigSin } = agents;
+  const { trigYaw, trigCS } = agents;
   if (agents.role[i] !== CARRIED || agents.uid[i] !== world.uid[i] || (world.flags[i]! & ACTIVE) === 0) return;
   const o = world.owner[i]!;
   if (o < 0 || (world.flags[o]! & ACTIVE) === 0) return;
   const yaw = bodyYaw[o]!;
-  if (trigYaw[o] !== yaw) { trigYaw[o] = yaw; trigCos[o] = dcos(yaw); trigSin[o] = dsin(yaw); }
-  const c = trigCos[o]!, s = trigSin[o]!;
+  if (trigYaw[o] !== yaw) { trigYaw[o] = yaw; dsincos(yaw, trigCS, 2 * o); }
+  const c = trigCS[2 * o]!, s = trigCS[2 * o + 1]!;
   const sit = agents.posture[o] === SIT;
   // Offsets in the owner's frame: forward f, left l.
   const phone = world.kind[i] === PHONE;

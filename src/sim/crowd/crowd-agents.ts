@@ -104,15 +104,14 @@ export class CrowdAgents {
   /** People still to step off this bus. */
   alightLeft = new Int32Array(0);
   /**
-   * Memo of the deterministic cos and sin of a body yaw (radians) by slot: trigCos[i], trigSin[i]
-   * are dcos and dsin of trigYaw[i] (TRIG_UNSET, a finite value no wrapped yaw takes: none yet;
+   * Memo of the deterministic cos and sin of a body yaw (radians) by slot: trigCS[2i], trigCS[2i + 1]
+   * are dcos and dsin of trigYaw[i] (filled by dsincos) (TRIG_UNSET, a finite value no wrapped yaw takes: none yet;
    * finite so that the state scanner's no-NaN rule holds). The loops that place gaze points and carried
    * objects read the yaw of everyone every step, and a standing or straight-walking person's yaw
    * stays the same from step to step; keyed by the value, so it is right whoever holds the slot.
    */
   trigYaw = new Float64Array(0);
-  trigCos = new Float64Array(0);
-  trigSin = new Float64Array(0);
+  trigCS = new Float64Array(0);
 
   grow(n: number): void {
     if (n <= this.capacity) return;
@@ -133,7 +132,7 @@ export class CrowdAgents {
     this.busState = u8(this.busState); this.busTimer = f64(this.busTimer); this.door = f64(this.door);
     this.alightLeft = i32(this.alightLeft);
     const ty = new Float64Array(cap).fill(TRIG_UNSET); ty.set(this.trigYaw); this.trigYaw = ty;
-    this.trigCos = f64(this.trigCos); this.trigSin = f64(this.trigSin);
+    this.trigCS = f64(this.trigCS, 2);
     this.capacity = cap;
   }
 

@@ -177,7 +177,7 @@ export class CrowdSpawner {
   }
 
   private emit(ctx: SimContext, type: 'spawn' | 'despawn', slot: number): void {
-    ctx.events.emit({ type, uid: ctx.world.uid[slot]!, slot, time: ctx.time });
+    if (ctx.events.size > 0) ctx.events.emit({ type, uid: ctx.world.uid[slot]!, slot, time: ctx.time });
   }
 
   /** Copies route points [from, to) (to exclusive) into the path of `slot`. */

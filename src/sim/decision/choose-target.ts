@@ -29,11 +29,15 @@ const typeCounts = new Float64Array(32);
 /**
  * Memo of the sharpened weight per (type, kind) within one choiceWeights call: entries of one type
  * and kind share their weight, so dpow (a log and an exp) runs once per pair, not per entry.
- * Valid where memoStamp equals the call's stamp.
+ * Valid where memoStamp equals the call's stamp. The last cell, SCRATCH, holds the weight of a
+ * kind beyond the memo, recomputed per entry. Every weight goes through this array: a weight that
+ * came straight from the dpow call would make V8 box each entry's number (about 60 KB per step at
+ * 10,000 people).
  */
 const MEMO_KINDS = 32;
-const memoWeight = new Float64Array(32 * MEMO_KINDS);
-const memoStamp = new Int32Array(32 * MEMO_KINDS);
+const SCRATCH = 32 * MEMO_KINDS;
+const memoWeight = new Float64Array(SCRATCH + 1);
+const memoStamp = new Int32Array(SCRATCH + 1);
 let stamp = 0;
 
 /**
@@ -66,16 +70,13 @@ export function choiceWeights(set: PerceivedSet, table: DecisionTable, profile: 
     if (eligible[i] === 1) {
       const t = type[i]!;
       const k = kind[i]!;
-      const m = t * MEMO_KINDS + k;
-      if (k < MEMO_KINDS && memoStamp[m] === st) w = memoWeight[m]!;
-      else {
-        w = (table.choice[t]! * profile.preference[k]! * (k === PERSON ? profile.personChoiceScale : 1)) / typeCounts[t]!;
-        w = w > 0 ? dpowL(w, sharp) : 0;
-        if (k < MEMO_KINDS) {
-          memoWeight[m] = w;
-          memoStamp[m] = st;
-        }
+      const m = k < MEMO_KINDS ? t * MEMO_KINDS + k : SCRATCH;
+      if (m === SCRATCH || memoStamp[m] !== st) {
+        const base = (table.choice[t]! * profile.preference[k]! * (k === PERSON ? profile.personChoiceScale : 1)) / typeCounts[t]!;
+        memoWeight[m] = base > 0 ? dpowL(base, sharp) : 0;
+        if (m !== SCRATCH) memoStamp[m] = st;
       }
+      w = memoWeight[m]!;
     }
     weight[i] = w;
     total += w;

@@ -21,6 +21,7 @@ export class EventBus {
     for (let i = 0; i < this.listeners.length; i++) this.listeners[i]!(e);
   }
 
+  /** Number of listeners; emitters skip building an event nobody would receive. */
   get size(): number {
     return this.listeners.length;
   }

@@ -53,6 +53,11 @@ export interface GazeEvent {
   targetPoint: [number, number, number];
 }
 
+/** A copy of `g` with its own targetPoint (what events and inspections hand out; the behaviour reuses its records). */
+export function copyGaze(g: GazeEvent): GazeEvent {
+  return { ...g, targetPoint: [g.targetPoint[0], g.targetPoint[1], g.targetPoint[2]] };
+}
+
 export type BlinkCause = 'gaze-shift' | 'spontaneous';
 
 /** One blink of one person: lids closing at `start`, open again at `end`, simulated seconds. */

@@ -38,10 +38,9 @@ export function dsin(a: number): number {
   const q = Math.round(a / HALF_PI);
   const r = a - q * HALF_PI;
   const m = ((q % 4) + 4) % 4;
-  if (m === 0) return sinKernel(r);
-  if (m === 1) return cosKernel(r);
-  if (m === 2) return -sinKernel(r);
-  return -cosKernel(r);
+  // m 0: sin r, 1: cos r, 2: -sin r, 3: -cos r (one call site per kernel, so that callers inline it).
+  const v = (m & 1) === 0 ? sinKernel(r) : cosKernel(r);
+  return m < 2 ? v : -v;
 }
 
 /** Deterministic cosine of an angle in radians. */
@@ -49,10 +48,26 @@ export function dcos(a: number): number {
   const q = Math.round(a / HALF_PI);
   const r = a - q * HALF_PI;
   const m = ((q % 4) + 4) % 4;
-  if (m === 0) return cosKernel(r);
-  if (m === 1) return -sinKernel(r);
-  if (m === 2) return -cosKernel(r);
-  return sinKernel(r);
+  // m 0: cos r, 1: -sin r, 2: -cos r, 3: sin r.
+  const v = (m & 1) === 0 ? cosKernel(r) : sinKernel(r);
+  return m === 0 || m === 3 ? v : -v;
+}
+
+/**
+ * dcos(a) and dsin(a), the same bits, into out[i] and out[i + 1]: one argument reduction, and no
+ * number returned (V8 boxes a number returned from a call it does not inline; hot loops that need
+ * both call this).
+ */
+export function dsincos(a: number, out: Float64Array, i: number): void {
+  const q = Math.round(a / HALF_PI);
+  const r = a - q * HALF_PI;
+  const m = ((q % 4) + 4) % 4;
+  const s = sinKernel(r);
+  const c = cosKernel(r);
+  if (m === 0) { out[i] = c; out[i + 1] = s; }
+  else if (m === 1) { out[i] = -s; out[i + 1] = c; }
+  else if (m === 2) { out[i] = -c; out[i + 1] = -s; }
+  else { out[i] = s; out[i + 1] = -c; }
 }
 
 /** atan on [0, 1] by argument halving twice and an odd series (converges fast for |t| <= 0.2). */

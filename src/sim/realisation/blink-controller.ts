@@ -130,7 +130,7 @@ export class BlinkController {
     state.nextSpontaneousAt[slot] = interval >= NEVER_S ? NEVER_S : time + phase * interval;
   }
 
-  /** Starts a blink at `t0` (rare: a few per person per minute; the event it emits is allocated anyway). */
+  /** Starts a blink at `t0` (rare: a few per person per minute); its event is built only while someone listens. */
   private start(world: World, state: RealisationState, slot: number, t0: number, cause: BlinkCause, p: RealisationParams, emit: boolean, events: EventBus): void {
     const rng: Rng = state.blinkRng[slot]!;
     const from = this.lidAt(state, slot, t0, p);
@@ -138,6 +138,6 @@ export class BlinkController {
     state.blinkStart[slot] = t0;
     state.blinkEnd[slot] = end;
     state.blinkFrom[slot] = from;
-    if (emit) events.emit({ type: 'blink', blink: { agent: world.uid[slot]!, start: t0, end, cause } });
+    if (emit && events.size > 0) events.emit({ type: 'blink', blink: { agent: world.uid[slot]!, start: t0, end, cause } });
   }
 }

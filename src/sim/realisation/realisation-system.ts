@@ -408,8 +408,9 @@ export class RealisationSystem implements SimSystem {
         // Eyes (EyeController, inlined): straight to the target now, counter-rotating against this
         // step's head and torso motion.
         {
+          // Idle gaze never pitches the line of sight above max(0, its pitch at the step's start); no cap
+          // for `random` (written without an Infinity cap: V8 boxes a phi of a double and Infinity).
           const pitchCapGp0 = hp0 + ep0;
-          const pitchCap = idle ? (pitchCapGp0 > 0 ? pitchCapGp0 : 0) : Infinity;
           const gy0 = t1 - dT + (hy1 - dHY) + ey0;
           const gp0 = hp1 - dHP + ep0;
           // 2-D AngularProfile step of the line of sight from (gy0, gp0) toward (dirYaw, dirPitch),
@@ -443,7 +444,11 @@ export class RealisationSystem implements SimSystem {
               }
             }
           }
-          const gp = oy < pitchCap ? oy : pitchCap;
+          let gp = oy;
+          if (idle) {
+            const pitchCap = pitchCapGp0 > 0 ? pitchCapGp0 : 0;
+            if (!(oy < pitchCap)) gp = pitchCap;
+          }
           const vy = ox - t1 - hy1;
           const ey1 = vy < -eyeYawRange ? -eyeYawRange : vy > eyeYawRange ? eyeYawRange : vy;
           const down = -eyeDown;

@@ -179,13 +179,23 @@ export class World {
     if ((this.flags[slot]! & Flag.active) === 0) return;
     this.flags[slot] = 0;
     this.uid[slot] = 0;
-    this.freeSlots.push(slot);
-    // Keep the free list sorted descending so pop() gives the lowest slot.
-    this.freeSlots.sort((a, b) => b - a);
+    // Keep the free list sorted descending so pop() gives the lowest slot: one insertion step
+    // (slots are distinct), in place, as sorting or splicing would allocate on every removal.
+    const free = this.freeSlots;
+    let k = free.length;
+    free.push(slot);
+    while (k > 0 && free[k - 1]! < slot) {
+      free[k] = free[k - 1]!;
+      k--;
+    }
+    free[k] = slot;
     while (this.count > 0 && (this.flags[this.count - 1]! & Flag.active) === 0) {
       this.count--;
-      const i = this.freeSlots.indexOf(this.count);
-      if (i >= 0) this.freeSlots.splice(i, 1);
+      const i = free.indexOf(this.count);
+      if (i >= 0) {
+        for (let j = i + 1; j < free.length; j++) free[j - 1] = free[j]!;
+        free.length--;
+      }
     }
   }
 

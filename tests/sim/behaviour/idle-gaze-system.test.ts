@@ -46,6 +46,21 @@ const ends = (ev: SimEvent[]) => gazeEvents(ev).filter((e) => e.type === 'gaze-e
 const starts = (ev: SimEvent[]) => gazeEvents(ev).filter((e) => e.type === 'gaze-start').map((e) => e.gaze);
 
 describe('IdleGazeSystem: the paper\'s idle-gaze behaviour for every subject', () => {
+  it('hands listeners copies: a kept gaze event (and an inspection) is not changed by the gazes after it', () => {
+    const { h, s } = street({ seed: 4 });
+    h.run(1);
+    const inspected = h.gaze.inspect(h.ctx, s)!.gaze!;
+    const inspectedJson = JSON.stringify(inspected);
+    const kept: { gaze: GazeEvent; json: string }[] = [];
+    h.ctx.events.on((e) => { if (e.type === 'gaze-start' || e.type === 'gaze-end') kept.push({ gaze: e.gaze, json: JSON.stringify(e.gaze) }); });
+    h.run(30);
+    h.finish();
+    expect(kept.length).toBeGreaterThan(40);
+    for (const k of kept) expect(JSON.stringify(k.gaze)).toBe(k.json);
+    expect(new Set(kept.map((k) => k.gaze)).size).toBe(kept.length);
+    expect(JSON.stringify(inspected)).toBe(inspectedJson);
+  });
+
   it('every gaze-start has one gaze-end with the same id, fields filled, in time order, back to back at most', () => {
     const { h } = street({ seed: 3, profiles: { personality: { extrovert: { personLookScale: 1 }, introvert: { personLookScale: 1 } } } });
     h.run(25);

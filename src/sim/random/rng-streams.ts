@@ -16,8 +16,62 @@ export class RngStreams {
 
   /** A new generator for the named stream; the same name always gives the same sequence. */
   stream(name: string): Rng {
-    const prng = seedrandom.tychei(`${this.seed}|${name}`);
-    return { next: () => prng.double() };
+    return new TycheiStream(seedrandom.tychei(`${this.seed}|${name}`, { state: true }).state());
+  }
+}
+
+/** The state of a tychei generator, as seedrandom's `state()` gives it (four int32 words). */
+export interface TycheiState {
+  a: number;
+  b: number;
+  c: number;
+  d: number;
+}
+
+/**
+ * seedrandom's tychei stepped by one class, from the state seedrandom seeded: `next()` is its
+ * `double()` to the bit (two 32-bit outputs into 53 bits; tests compare long runs with seedrandom
+ * itself). seedrandom gives every generator its own closures, so a call site that meets many
+ * streams (every agent has its own) cannot be inlined by V8, and each draw comes back boxed; one
+ * class's method can be.
+ */
+export class TycheiStream implements Rng {
+  private a: number;
+  private b: number;
+  private c: number;
+  private d: number;
+
+  constructor(state: TycheiState) {
+    this.a = state.a | 0;
+    this.b = state.b | 0;
+    this.c = state.c | 0;
+    this.d = state.d | 0;
+  }
+
+  /** One tychei output (seedrandom's XorGen.next): a signed 32-bit integer. */
+  private int32(): number {
+    let b = this.b;
+    let c = this.c;
+    let d = this.d;
+    let a = this.a;
+    b = (b << 25) ^ (b >>> 7) ^ c;
+    c = (c - d) | 0;
+    d = (d << 24) ^ (d >>> 8) ^ a;
+    a = (a - b) | 0;
+    this.b = b = (b << 20) ^ (b >>> 12) ^ c;
+    this.c = c = (c - d) | 0;
+    this.d = (d << 16) ^ (c >>> 16) ^ a;
+    return (this.a = (a - b) | 0);
+  }
+
+  next(): number {
+    let result: number;
+    do {
+      const top = this.int32() >>> 11;
+      const bot = (this.int32() >>> 0) / 0x100000000;
+      result = (top + bot) / (1 << 21);
+    } while (result === 0);
+    return result;
   }
 }
 

@@ -30,8 +30,8 @@ const ACTIVE = Flag.active, FAR_SIDE = Flag.farSide, WALKER = Role.walker, WAITE
  * first (slots [0, staticEnd)) and never move or leave, so every per-step loop runs over the
  * dynamic slots [staticEnd, count) only; steering finds its neighbours in the crowd's own grid of
  * people (`people`, rebuilt at the start of each step from the same positions ctx.index holds).
- * Per-step work is linear in the number of moving entities and tiles, and allocates nothing in
- * steady state.
+ * Per-step work is linear in the number of moving entities and tiles, and creates no objects in
+ * steady state except for newcomers (their random streams and stream keys).
  *
  * For the renderer: `posture(slot)` (stand, sit, walk), `doorOpen(slot)` (0 closed .. 1 open for
  * buses), `layout.originX/originY` (tile origins; each tile draws the scene's layout).

@@ -50,8 +50,8 @@ const SUBJECT = Flag.subject;
  * Results: `World.torsoYaw` (rel. body), `headYaw`/`headPitch` (rel. torso), `eyeYaw`/`eyePitch`
  * (rel. head), `lid`, `speedClass`; kept current every step, so traces and the scene sample them
  * whenever they like (see realised-pose.ts). Per-person state lives in typed arrays
- * (RealisationState); the loop runs over slots in ascending order and allocates nothing per step
- * (except the blink events it emits). Non-subjects take a lighter path only in their random
+ * (RealisationState); the loop runs over slots in ascending order and creates no objects per step
+ * (a blink event only while someone listens; `npm run bench` prints what a step allocates). Non-subjects take a lighter path only in their random
  * streams (one shared stream instead of one per person) and in not emitting blink events; a
  * person at rest whose gaze intention, relative gaze point and facing are unchanged (a walker
  * looking ahead) skips the kinematics entirely.

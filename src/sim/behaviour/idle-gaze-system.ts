@@ -453,7 +453,12 @@ export class IdleGazeSystem implements SimSystem {
       let remembered = false;
       if (nLive > 0 && !(exempt && owner[e] === s)) {
         const u = uid[i]!;
-        for (let j = 0; j < nLive; j++) if (live[j] === u) remembered = true;
+        for (let j = 0; j < nLive; j++) {
+          if (live[j] === u) {
+            remembered = true;
+            break;
+          }
+        }
       }
       eligible[i] = remembered ? 0 : 1;
     }

@@ -27,14 +27,17 @@ export function findInterrupter(set: PerceivedSet, prev: Int32Array, prevCount: 
   let best = -1;
   let j = 0;
   for (let i = 0; i < set.count; i++) {
-    const slot = set.slot[i]!;
-    while (j < prevCount && prev[2 * j]! < slot) j++;
-    const isNew = !(j < prevCount && prev[2 * j] === slot && prev[2 * j + 1] === set.uid[i]);
-    if (!isNew || set.eligible[i] !== 1) continue;
+    if (set.eligible[i] !== 1) continue;
     const a = set.area[i]!;
     const z = set.zone[i]!;
     const qualifies = (w.higherArea && a < curArea) || (w.closerZone && z < curZone);
     if (!qualifies) continue;
+    // Only a qualifying entry needs to know whether it is new: the merge walk (both lists
+    // ascending by slot) advances only as far as the last of them.
+    const slot = set.slot[i]!;
+    while (j < prevCount && prev[2 * j]! < slot) j++;
+    const isNew = !(j < prevCount && prev[2 * j] === slot && prev[2 * j + 1] === set.uid[i]);
+    if (!isNew) continue;
     if (best < 0 || a < set.area[best]! || (a === set.area[best] && z < set.zone[best]!)) best = i;
   }
   return best;

@@ -1,3 +1,4 @@
+import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { PerceivedSet } from '../../../src/sim/attention/potential-targets';
 import { DIRECTION_AREA, DIRECTION_ZONE, findInterrupter, interrupts } from '../../../src/sim/decision/watchfulness';
@@ -20,7 +21,44 @@ function setOf(rows: [number, number, number][]): PerceivedSet {
 }
 const prevOf = (slots: number[]) => Int32Array.from(slots.flatMap((s) => [s, s + 100]));
 
+/** findInterrupter written plainly: each entry looked up in the last tick's list by a linear search. */
+function naiveInterrupter(set: PerceivedSet, prev: Int32Array, prevCount: number, curArea: number, curZone: number, w: typeof watch): number {
+  if (!w.enabled || (!w.higherArea && !w.closerZone)) return -1;
+  let best = -1;
+  for (let i = 0; i < set.count; i++) {
+    let seen = false;
+    for (let j = 0; j < prevCount; j++) if (prev[2 * j] === set.slot[i] && prev[2 * j + 1] === set.uid[i]) seen = true;
+    if (seen || set.eligible[i] !== 1) continue;
+    const a = set.area[i]!, z = set.zone[i]!;
+    if (!((w.higherArea && a < curArea) || (w.closerZone && z < curZone))) continue;
+    if (best < 0 || a < set.area[best]! || (a === set.area[best] && z < set.zone[best]!)) best = i;
+  }
+  return best;
+}
+
 describe('watchfulness: a newcomer in a higher-priority area or a closer zone can cut a gaze short', () => {
+  it('finds the same interrupter as a plain linear lookup, for any perceived and previous lists', () => {
+    const entry = fc.record({ area: fc.integer({ min: 1, max: 3 }), zone: fc.integer({ min: 0, max: 4 }), eligible: fc.boolean(), reused: fc.boolean() });
+    fc.assert(fc.property(
+      fc.uniqueArray(fc.nat(60), { maxLength: 25 }), fc.uniqueArray(fc.nat(60), { maxLength: 25 }), fc.array(entry, { minLength: 25, maxLength: 25 }),
+      fc.integer({ min: 1, max: 4 }), fc.integer({ min: 0, max: 5 }), fc.boolean(), fc.boolean(),
+      (cur, before, rows, curArea, curZone, higherArea, closerZone) => {
+        const slots = [...cur].sort((x, y) => x - y);
+        const set = new PerceivedSet(4);
+        slots.forEach((slot, k) => {
+          const r = rows[k]!;
+          const i = set.push(slot, slot + 100, Kind.person, r.zone, r.area, 1, 1, 1, 0, 0);
+          set.potential[i] = 1;
+          set.eligible[i] = r.eligible ? 1 : 0;
+        });
+        // The last tick's list, ascending; some slots held by another entity then (another uid).
+        const prevSlots = [...before].sort((x, y) => x - y);
+        const prev = Int32Array.from(prevSlots.flatMap((s, k) => [s, rows[k]!.reused ? s + 500 : s + 100]));
+        const w = { ...watch, higherArea, closerZone };
+        expect(findInterrupter(set, prev, prevSlots.length, curArea, curZone, w)).toBe(naiveInterrupter(set, prev, prevSlots.length, curArea, curZone, w));
+      }), { seed: 11, numRuns: 500 });
+  });
+
   it('a new entity in a better area than the current target is found; one present at the last tick is not', () => {
     const set = setOf([[1, 1, Zone.social], [4, 1, Zone.social]]);
     expect(findInterrupter(set, prevOf([1]), 1, 2, Zone.social, watch)).toBe(1); // slot 4 is new

@@ -4,6 +4,7 @@ import { planTiles } from '../sim/scene/scene-tiling';
 import { Simulation } from '../sim/simulation';
 import type { NeighbourIndex } from '../sim/spatial/neighbour-index';
 import { Flag } from '../sim/world/world';
+import { PerceptionThread } from '../node/perception-thread';
 
 /**
  * The whole simulation as a benchmark workload: a real {@link Simulation} of a built-in scene
@@ -15,13 +16,17 @@ export class FullWorkload {
   readonly sim: Simulation;
   readonly scene: string;
 
-  constructor(subjects: number, seed: number, options: { scene?: string; index?: NeighbourIndex; scale?: number } = {}) {
+  /** `threads` 2: part of each step's perception on a second core (PerceptionThread); 1 (default): one thread. */
+  constructor(subjects: number, seed: number, options: { scene?: string; index?: NeighbourIndex; scale?: number; threads?: 1 | 2 } = {}) {
     if (!Number.isInteger(subjects) || subjects < 0) throw new RangeError(`subjects = ${subjects}; expected a whole number >= 0`);
     this.scene = options.scene ?? 'street';
     const crowd: { subjects: number; scale?: number } = { subjects };
     if (options.scale !== undefined) crowd.scale = options.scale;
     const cfg = configWith({ seed, scene: this.scene, crowd });
-    this.sim = new Simulation(cfg, getScene(this.scene), options.index ? { index: options.index } : {});
+    this.sim = new Simulation(cfg, getScene(this.scene), {
+      ...(options.index ? { index: options.index } : {}),
+      ...(options.threads === 2 ? { perceptionOffload: new PerceptionThread() } : {}),
+    });
   }
 
   /**
@@ -51,6 +56,11 @@ export class FullWorkload {
     // lo: fewest subjects reaching `people`; one fewer may be closer.
     if (lo > 0 && people - planned(lo - 1) < planned(lo) - people) return lo - 1;
     return lo;
+  }
+
+  /** Stops the perception thread, if any. */
+  dispose(): void {
+    this.sim.dispose();
   }
 
   /** One 60 Hz step of everything. */

@@ -17,7 +17,9 @@
  * between every few grid steps, so that the ratio compares the two under the same conditions.
  * Heap: process.memoryUsage().heapUsed after global.gc() (run with --expose-gc, as `npm run
  * bench` does), before and after --heap-steps more steps. A flat heap can hide short-lived garbage,
- * so the bytes allocated per step are printed too (see allocatedPerCall).
+ * so the bytes allocated per step are printed too (see allocatedPerCall). Both are the main thread's:
+ * with --threads 2 (the default) the full workload also runs a perception thread (PerceptionThread),
+ * whose heap is its own and whose shared arrays (the world) live outside any heap.
  */
 import { getHeapStatistics } from 'node:v8';
 import { parseArgs, usageText, UsageError, type OptionSpec } from './cli-args';
@@ -38,6 +40,7 @@ const SPEC: Record<string, OptionSpec> = {
   'reference-steps': { type: 'number', integer: true, min: 1, max: 10000, describe: 'timed steps of the reference (default 10)' },
   seed: { type: 'number', integer: true, min: 0, max: 4294967295, describe: 'seed (default 1)' },
   scene: { type: 'string', describe: 'scene of the full workload (default street)' },
+  threads: { type: 'number', integer: true, min: 1, max: 2, describe: 'threads of the full workload: 2 (default) perceives part of each step on a second core (the run is the same), 1 runs on one' },
   help: { type: 'boolean', describe: 'this text' },
 };
 
@@ -226,7 +229,7 @@ function sameCounts(a: Int32Array, b: Int32Array): boolean {
 function runFull(n: number, o: Options): Row {
   const t0 = performance.now();
   const subjects = o.size === 'people' ? FullWorkload.subjectsForPeople(n, o.scene) : n;
-  const w = new FullWorkload(subjects, o.seed, { scene: o.scene });
+  const w = new FullWorkload(subjects, o.seed, { scene: o.scene, threads: o.threads });
   const buildMs = performance.now() - t0;
   const step = () => w.step();
   // Large crowds take a large part of a second a step: fewer steps by default.
@@ -243,11 +246,13 @@ function runFull(n: number, o: Options): Row {
   for (let i = 0; i < heapSteps; i++) step();
   const heapAfter = heapUsed();
   const allocBytes = allocatedPerCall(Math.min(ALLOC_STEPS, Math.max(heapSteps, 20)), step);
+  w.dispose();
   return {
     workload: 'full',
     scene: w.scene,
     agents: n,
     size: o.size,
+    threads: o.threads,
     people: pop.people,
     subjects: pop.subjects,
     entities: pop.entities,
@@ -285,6 +290,7 @@ interface Options {
   scene: string;
   /** What N counts in the full workload. */
   size: 'people' | 'subjects';
+  threads: 1 | 2;
 }
 
 function parseAgents(raw: string | undefined): number[] {
@@ -317,6 +323,7 @@ function options(argv: string[]): Options | null {
     seed: (o.seed as number | undefined) ?? 1,
     scene: (o.scene as string | undefined) ?? 'street',
     size: (o.size as 'people' | 'subjects' | undefined) ?? 'people',
+    threads: ((o.threads as number | undefined) ?? 2) === 1 ? 1 : 2,
   };
 }
 
@@ -325,6 +332,7 @@ const COLUMNS: [string, string][] = [
   ['agents', 'N'],
   ['people', 'people'],
   ['subjects', 'subjects'],
+  ['threads', 'threads'],
   ['msPerStepMedian', 'ms/step'],
   ['msPerStepMin', 'min'],
   ['msPerStepP90', 'p90'],
@@ -387,7 +395,7 @@ function main(argv: string[]): number {
     printTable(rows.filter((r) => r.workload !== 'full-scaling'));
     const sc = rows.find((r) => r.workload === 'full-scaling');
     if (sc) process.stdout.write(`\nfull: cost per person ${String(sc.usPerPersonFrom)} us at ${String(sc.fromPeople)} people -> ${String(sc.usPerPersonTo)} us at ${String(sc.toPeople)} people: x${String(sc.costPerPersonGrowth)}\n`);
-    process.stdout.write(`\nperception: N agents at 0.1/m^2, 1.3 m/s, pairs within 7.6 m classified into ${PAIR_CLASSES} zone x view classes (blind cones dropped); ms/step = motion + grid rebuild + all-pairs kernel; query-path = the same via NeighbourIndex.query per agent; O(n^2) ref = BruteForceIndex (N <= ${o.referenceMax}).\nfull: Simulation of scene ${o.scene} with N ${o.size === 'people' ? 'people (subjects chosen so that the planned crowd is N)' : 'subjects'} at 60 Hz, everything on. cpu ms = process CPU time per step (mean), immune to waiting for a core on a shared machine; heap after global.gc(); alloc KB/step = median JS-heap bytes allocated by one step (garbage included).\n`);
+    process.stdout.write(`\nperception: N agents at 0.1/m^2, 1.3 m/s, pairs within 7.6 m classified into ${PAIR_CLASSES} zone x view classes (blind cones dropped); ms/step = motion + grid rebuild + all-pairs kernel; query-path = the same via NeighbourIndex.query per agent; O(n^2) ref = BruteForceIndex (N <= ${o.referenceMax}).\nfull: Simulation of scene ${o.scene} with N ${o.size === 'people' ? 'people (subjects chosen so that the planned crowd is N)' : 'subjects'} at 60 Hz, everything on; threads 2 = part of each step's perception on a second core (the run is the same to the bit). cpu ms = process CPU time per step (mean), immune to waiting for a core on a shared machine; heap after global.gc(); alloc KB/step = median JS-heap bytes allocated by one step (garbage included).\n`);
   }
   return 0;
 }

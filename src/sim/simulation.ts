@@ -10,6 +10,7 @@ import { World, WorldSnapshot } from './world/world';
 import { CrowdSystem } from './crowd/crowd-system';
 import { IdleGazeSystem } from './behaviour/idle-gaze-system';
 import { RealisationSystem } from './realisation/realisation-system';
+import type { PerceptionOffload } from './behaviour/perception-offload';
 
 export interface SimulationOptions {
   /**
@@ -24,6 +25,12 @@ export interface SimulationOptions {
    */
   guardSteps?: boolean;
   guardMaxEntities?: number;
+  /**
+   * Another thread for part of each step's perception (see PerceptionOffload; in node,
+   * src/node/perception-thread.ts). The world's arrays are then shared. The run is the same to the
+   * bit with or without it. `dispose()` stops it.
+   */
+  perceptionOffload?: PerceptionOffload;
 }
 
 /** Thrown by `Simulation.step` when a system fails; the world is the last completed step when `restored`. */
@@ -55,7 +62,7 @@ export class Simulation {
 
   constructor(config: SimConfig, scene: SceneDefinition, options: SimulationOptions = {}) {
     const cfg = parseConfig(config);
-    const world = new World(256);
+    const world = new World(256, { shared: options.perceptionOffload !== undefined });
     this.ctx = {
       world,
       config: cfg,
@@ -72,6 +79,7 @@ export class Simulation {
     this.crowd = new CrowdSystem(this.ctx);
     this.gaze = new IdleGazeSystem(this.ctx);
     this.realisation = new RealisationSystem(this.ctx);
+    this.gaze.offload = options.perceptionOffload ?? null;
     this.systems = [this.crowd, this.gaze, this.realisation];
     this.crowd.init(this.ctx);
     this.ctx.index.rebuild(world);
@@ -90,6 +98,12 @@ export class Simulation {
     return this.ctx.stepIndex;
   }
 
+  /** Stops the perception thread, if any (the simulation goes on without it). */
+  dispose(): void {
+    this.gaze.offload?.dispose();
+    this.gaze.offload = null;
+  }
+
   /** Subscribes to simulation events; returns an unsubscribe function. */
   on(listener: SimEventListener): () => void {
     return this.ctx.events.on(listener);
@@ -104,6 +118,7 @@ export class Simulation {
       ctx.stepIndex++;
       ctx.time = ctx.stepIndex * ctx.dt;
       this.crowd.update(ctx);
+      this.gaze.beginStep(ctx);
       ctx.index.rebuild(ctx.world);
       this.gaze.update(ctx);
       this.realisation.update(ctx);

@@ -60,6 +60,13 @@ export class PerceivedSet {
   potentialCount = 0;
   /** Best (lowest) attention area present, 0 if nothing is perceived. */
   bestArea = 0;
+  /**
+   * Where the entries' geometry (distM, dx, dy, view) still is when the set was filled from a
+   * PerceivedBatch (which copies only what every decision reads): entry i's is at `geometryBase + i`
+   * of these arrays, copied in by fetchGeometry(i). Null when the arrays here are complete.
+   */
+  geometry: { distM: Float64Array; dx: Float64Array; dy: Float64Array; view: Uint8Array } | null = null;
+  geometryBase = 0;
 
   constructor(initial = 64) {
     this.grow(initial);
@@ -109,6 +116,18 @@ export class PerceivedSet {
     this.count = 0;
     this.potentialCount = 0;
     this.bestArea = 0;
+    this.geometry = null;
+  }
+
+  /** Makes distM, dx, dy and view of entry `i` present (see `geometry`); read them only after this. */
+  fetchGeometry(i: number): void {
+    const g = this.geometry;
+    if (g === null) return;
+    const k = this.geometryBase + i;
+    this.distM[i] = g.distM[k]!;
+    this.dx[i] = g.dx[k]!;
+    this.dy[i] = g.dy[k]!;
+    this.view[i] = g.view[k]!;
   }
 
   /** Appends one perceived entity and returns its index. */

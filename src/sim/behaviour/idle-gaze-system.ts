@@ -1,4 +1,5 @@
 import { ZONE_NAMES, type FallbackConfig, type SimConfig } from '../config/config-schema';
+import type { PerceptionOffload } from './perception-offload';
 import { copyGaze, type GazeEndCause, type GazeEvent, type GazeReason, type Situation } from '../events/gaze-event';
 import { PerceivedSet, perceive, selectPotentialTargets, type PerceptionParams } from '../attention/potential-targets';
 import { socialPerceptionParams } from '../perception/social-perception';
@@ -32,6 +33,8 @@ const PERCEIVABLE_MASK = Flag.active | Flag.unperceivable;
 const Role = { none: 0, subject: 1, ambient: 2 } as const;
 /** Decision-table types per agent kept for exposure (the waiting table has 10, walking 5). */
 const MAX_TYPES = 10;
+/** Fewest ticks of a step worth handing to the perception offload. */
+const MIN_OFFLOAD_JOBS = 8;
 const NO_TYPE = 255;
 /**
  * Key bases of the stratified decision draws: look by type [0, MAX_TYPES), entity duration by type,
@@ -147,6 +150,20 @@ export class IdleGazeSystem implements SimSystem {
   /** Scratch for dsincos: cos, sin. */
   private readonly sincos = new Float64Array(2);
   private readonly neighbours = new NeighbourBuffer(256);
+  /**
+   * Another thread that perceives for part of each step's ticks (see PerceptionOffload), or null.
+   * It takes the last `offloadShare` of the ticks due (in slot order): this thread reaches them
+   * only after the others and the rest of every subject's step, by when they are done (0.8
+   * measured best at 10,000 people). Below MIN_OFFLOAD_JOBS jobs a step perceives on its own
+   * (handing over costs more than it saves).
+   */
+  offload: PerceptionOffload | null = null;
+  offloadShare = 0.8;
+  /** Per slot: this step's job at the offload (-1: none). */
+  private jobOf = new Int32Array(0);
+  private jobSlots = new Int32Array(64);
+  /** Jobs started by beginStep for this step's update. */
+  private jobs = 0;
   private readonly set = new PerceivedSet(64);
   private readonly choice = emptyChoice();
   /** Scratch for the uids an agent remembers (GazeMemory.liveUids), grown with the memory capacity. */
@@ -226,6 +243,8 @@ export class IdleGazeSystem implements SimSystem {
     const w = ctx.world;
     this.ensure(w.capacity);
     const n = Math.max(w.count, this.highSlot);
+    const jobs = this.jobs;
+    this.jobs = 0;
     for (let s = 0; s < n; s++) {
       const f = w.flags[s]!;
       const live = (f & FL.active) !== 0 && ((f & FL.subject) !== 0 || (this.ambient && (f & FL.person) !== 0));
@@ -235,6 +254,46 @@ export class IdleGazeSystem implements SimSystem {
       this.stepAgent(ctx, s);
     }
     this.highSlot = w.count;
+    if (jobs > 0) {
+      for (let j = 0; j < jobs; j++) this.jobOf[this.jobSlots[j]!] = -1;
+      this.offload!.finish();
+    }
+  }
+
+  /**
+   * Before the neighbour index is rebuilt (the world is final for this step once the crowd has
+   * moved): hands the offload, if any, the perception of the last offloadShare of the ticks due
+   * this step (subjects already tracked, same uid, whose tick falls now), so that the other thread
+   * rebuilds its own index while this one rebuilds ctx.index. Nothing without an offload.
+   */
+  beginStep(ctx: SimContext): void {
+    this.jobs = 0;
+    if (this.offload === null) return;
+    this.ensure(ctx.world.capacity);
+    this.jobs = this.startJobs(ctx, Math.max(ctx.world.count, this.highSlot));
+  }
+
+  /** startJobs for beginStep: returns the number of jobs started. */
+  private startJobs(ctx: SimContext, n: number): number {
+    const w = ctx.world;
+    let due = 0;
+    for (let s = 0; s < n; s++) {
+      if (this.sUid[s] !== 0 && this.sUid[s] === w.uid[s] && (w.flags[s]! & FL.active) !== 0 && ctx.time >= this.nextTick[s]! - 1e-9) due++;
+    }
+    const k = Math.floor(due * this.offloadShare);
+    if (k < MIN_OFFLOAD_JOBS) return 0;
+    if (this.jobSlots.length < k) this.jobSlots = new Int32Array(Math.max(k, 2 * this.jobSlots.length));
+    const skip = due - k;
+    let seen = 0;
+    let j = 0;
+    for (let s = 0; s < n && j < k; s++) {
+      if (this.sUid[s] !== 0 && this.sUid[s] === w.uid[s] && (w.flags[s]! & FL.active) !== 0 && ctx.time >= this.nextTick[s]! - 1e-9) {
+        if (seen++ >= skip) this.jobSlots[j++] = s;
+      }
+    }
+    if (!this.offload!.start(w, this.perception, this.jobSlots, k)) return 0;
+    for (let q = 0; q < k; q++) this.jobOf[this.jobSlots[q]!] = q;
+    return k;
   }
 
   /** Ends every open gaze (endCause run-end) and emits every subject's exposure. */
@@ -273,6 +332,8 @@ export class IdleGazeSystem implements SimSystem {
     this.rndSp = f(this.rndSp);
     this.exposure = f(this.exposure, MAX_TYPES);
     this.prevCount = i(this.prevCount);
+    this.jobOf = i(this.jobOf);
+    this.jobOf.fill(-1, this.cap, c);
     for (let k = this.cap; k < c; k++) {
       this.prev.push(new Int32Array(32));
       this.gazes.push(null);
@@ -475,8 +536,11 @@ export class IdleGazeSystem implements SimSystem {
     if (this.behaviour === 'model' && this.open[s] === 1 && this.perceptionUnread(ctx, s)) return;
     const set = this.set;
     const w = ctx.world;
-    ctx.index.query(w, w.posX[s]!, w.posY[s]!, this.perception.social.rangeM, s, this.neighbours);
-    perceive(w, s, this.neighbours, this.perception, set);
+    const job = this.jobOf[s]!;
+    if (job < 0 || !this.offload!.take(job, set)) {
+      ctx.index.query(w, w.posX[s]!, w.posY[s]!, this.perception.social.rangeM, s, this.neighbours);
+      perceive(w, s, this.neighbours, this.perception, set);
+    }
     let classified = false;
     if (this.behaviour === 'model' && this.open[s] === 1) {
       if (this.watchMayCut(ctx, s)) {
@@ -652,6 +716,7 @@ export class IdleGazeSystem implements SimSystem {
     const w = ctx.world;
     const set = this.set;
     const e = set.slot[i]!;
+    set.fetchGeometry(i);
     w.gazeMode[s] = GM.entity;
     w.gazeTarget[s] = e;
     this.tgtSlot[s] = e;

@@ -100,7 +100,13 @@ export class World {
   /** Movement speed class for realisation: 0 slow, 1 neutral, 2 fast. */
   speedClass = new Uint8Array(0);
 
-  constructor(initialCapacity = 256) {
+  /** Whether the arrays live in SharedArrayBuffers (readable by another thread; see PerceptionOffload). */
+  readonly shared: boolean;
+  /** Bumped whenever the arrays are replaced (grow, restore), so that another thread's views can follow. */
+  generation = 0;
+
+  constructor(initialCapacity = 256, options: { shared?: boolean } = {}) {
+    this.shared = options.shared ?? false;
     this.grow(initialCapacity);
   }
 
@@ -108,9 +114,11 @@ export class World {
   grow(n: number): void {
     if (n <= this.capacity) return;
     const cap = Math.max(n, this.capacity * 2);
-    const f64 = (a: Float64Array) => { const b = new Float64Array(cap); b.set(a); return b; };
-    const i32 = (a: Int32Array, fill = 0) => { const b = new Int32Array(cap).fill(fill); b.set(a); return b; };
-    const u8 = (a: Uint8Array) => { const b = new Uint8Array(cap); b.set(a); return b; };
+    const buf = (bytes: number): ArrayBuffer => (this.shared ? new SharedArrayBuffer(bytes) : new ArrayBuffer(bytes)) as ArrayBuffer;
+    const f64 = (a: Float64Array) => { const b = new Float64Array(buf(cap * 8)); b.set(a); return b; };
+    const i32 = (a: Int32Array, fill = 0) => { const b = new Int32Array(buf(cap * 4)).fill(fill); b.set(a); return b; };
+    const u8 = (a: Uint8Array) => { const b = new Uint8Array(buf(cap)); b.set(a); return b; };
+    this.generation++;
     this.uid = i32(this.uid);
     this.kind = u8(this.kind);
     this.flags = u8(this.flags);
@@ -250,7 +258,12 @@ export class World {
     if (!snap.valid) throw new Error('World.restore: the snapshot holds no saved state');
     const self = this as unknown as Record<string, unknown>;
     if (this.capacity !== snap.capacity) {
-      for (const [key, saved] of snap.arrays) self[key] = new (saved.constructor as Float64ArrayConstructor)((saved as Float64Array).length);
+      for (const [key, saved] of snap.arrays) {
+        const a = saved as Float64Array;
+        const bytes = a.length * a.BYTES_PER_ELEMENT;
+        self[key] = new (a.constructor as Float64ArrayConstructor)((this.shared ? new SharedArrayBuffer(bytes) : new ArrayBuffer(bytes)) as ArrayBuffer);
+      }
+      this.generation++;
     }
     for (const [key, saved] of snap.arrays) (self[key] as Float64Array).set(saved as Float64Array);
     this.capacity = snap.capacity;

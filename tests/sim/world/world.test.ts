@@ -38,4 +38,16 @@ describe('World', () => {
       }
     }), { seed: 7, numRuns: 300 });
   });
+
+  it('a shared world keeps its arrays in SharedArrayBuffers through growth, keeps their contents and counts each replacement', () => {
+    const w = new World(2, { shared: true });
+    const g0 = w.generation;
+    const a = w.add({ kind: 0, x: 1.5, y: -2 }, 0);
+    for (let i = 0; i < 40; i++) w.add({ kind: 1, x: i, y: i }, 0);
+    expect(w.generation).toBeGreaterThan(g0);
+    expect(w.posX.buffer).toBeInstanceOf(SharedArrayBuffer);
+    expect(w.gazeTarget.buffer).toBeInstanceOf(SharedArrayBuffer);
+    expect([w.posX[a], w.posY[a], w.posX[40]]).toEqual([1.5, -2, 39]);
+    expect(new World(2).posX.buffer).toBeInstanceOf(ArrayBuffer);
+  });
 });

@@ -273,24 +273,23 @@ export class IdleGazeSystem implements SimSystem {
     this.jobs = this.startJobs(ctx, Math.max(ctx.world.count, this.highSlot));
   }
 
+  /** Whether slot `s` holds an agent already tracked (same uid, live) whose tick falls at this step (as stepAgent tests it). */
+  private tickDue(ctx: SimContext, s: number): boolean {
+    return this.sUid[s] !== 0 && this.sUid[s] === ctx.world.uid[s] && (ctx.world.flags[s]! & FL.active) !== 0 && ctx.time >= this.nextTick[s]! - 1e-9;
+  }
+
   /** startJobs for beginStep: returns the number of jobs started. */
   private startJobs(ctx: SimContext, n: number): number {
     const w = ctx.world;
     let due = 0;
-    for (let s = 0; s < n; s++) {
-      if (this.sUid[s] !== 0 && this.sUid[s] === w.uid[s] && (w.flags[s]! & FL.active) !== 0 && ctx.time >= this.nextTick[s]! - 1e-9) due++;
-    }
+    for (let s = 0; s < n; s++) if (this.tickDue(ctx, s)) due++;
     const k = Math.floor(due * this.offloadShare);
     if (k < MIN_OFFLOAD_JOBS) return 0;
     if (this.jobSlots.length < k) this.jobSlots = new Int32Array(Math.max(k, 2 * this.jobSlots.length));
     const skip = due - k;
     let seen = 0;
     let j = 0;
-    for (let s = 0; s < n && j < k; s++) {
-      if (this.sUid[s] !== 0 && this.sUid[s] === w.uid[s] && (w.flags[s]! & FL.active) !== 0 && ctx.time >= this.nextTick[s]! - 1e-9) {
-        if (seen++ >= skip) this.jobSlots[j++] = s;
-      }
-    }
+    for (let s = 0; s < n && j < k; s++) if (this.tickDue(ctx, s) && seen++ >= skip) this.jobSlots[j++] = s;
     if (!this.offload!.start(w, this.perception, this.jobSlots, k)) return 0;
     for (let q = 0; q < k; q++) this.jobOf[this.jobSlots[q]!] = q;
     return k;

@@ -20,15 +20,21 @@ export class PerceptionThread implements PerceptionOffload {
   private readonly worker: Worker;
   private readonly port: MessagePort;
   private readonly ctrl = new Int32Array(new SharedArrayBuffer(4 * Ctrl.size));
-  private jobs = new Int32Array(new SharedArrayBuffer(4 * 512));
-  private batch = PerceivedBatch.create(512, 1 << 16, true);
+  private jobs: Int32Array;
+  private batch: PerceivedBatch;
   private world: World | null = null;
   private worldGeneration = -1;
   private params: PerceptionParams | null = null;
   private running = 0;
   private dead = false;
 
-  constructor() {
+  /**
+   * `capacity`: the jobs and perceived entries a step holds at first (they grow when a step needs
+   * more; a job that did not fit is perceived on the main thread that step).
+   */
+  constructor(capacity: { jobs?: number; entries?: number } = {}) {
+    this.jobs = new Int32Array(new SharedArrayBuffer(4 * (capacity.jobs ?? 512)));
+    this.batch = PerceivedBatch.create(capacity.jobs ?? 512, capacity.entries ?? 1 << 16, true);
     const { port1, port2 } = new MessageChannel();
     this.port = port1;
     this.worker = new Worker(new URL('./perception-worker-boot.mjs', import.meta.url), {

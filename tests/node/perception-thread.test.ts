@@ -54,6 +54,16 @@ describe('PerceptionThread: part of each step\'s perception on a second core', (
     }
   }, 120000);
 
+  it('starting with room for 4 jobs and 50 entries, it grows as steps need, and jobs that did not fit are perceived on the main thread: the same trace', () => {
+    const plain = serializeTrace(runAndRecord(sim('street', 400, false), 10));
+    const counting = new Counting({ jobs: 4, entries: 50 });
+    const s = new Simulation(configWith({ seed: 9, scene: 'street', crowd: { subjects: 400 } }), getScene('street'), { perceptionOffload: counting });
+    sims.push(s);
+    expect(serializeTrace(runAndRecord(s, 10))).toBe(plain);
+    // About 20 jobs a step from the first: it had to grow, and then took most of them.
+    expect(counting.taken).toBeGreaterThan(0.6 * counting.started);
+  }, 60000);
+
   it('a thread that stops mid-run leaves the run the same (every tick perceives on the main thread again)', () => {
     const plain = sim('street', 300, false);
     const threaded = sim('street', 300, true);

@@ -1,3 +1,4 @@
+import { newBuffer } from '../world/world';
 import type { PerceivedSet } from './potential-targets';
 
 /** The typed arrays of a PerceivedBatch, as handed to another thread (over SharedArrayBuffers). */
@@ -40,7 +41,7 @@ export class PerceivedBatch {
 
   /** A batch for `jobs` jobs and `entries` entries in all, over SharedArrayBuffers if `shared`. */
   static create(jobs: number, entries: number, shared: boolean): PerceivedBatch {
-    const buf = (bytes: number): ArrayBuffer => (shared ? new SharedArrayBuffer(bytes) : new ArrayBuffer(bytes)) as ArrayBuffer;
+    const buf = (bytes: number): ArrayBuffer => newBuffer(bytes, shared);
     return new PerceivedBatch({
       start: new Int32Array(buf(4 * jobs)),
       count: new Int32Array(buf(4 * jobs)),

@@ -281,16 +281,15 @@ export class IdleGazeSystem implements SimSystem {
   /** startJobs for beginStep: returns the number of jobs started. */
   private startJobs(ctx: SimContext, n: number): number {
     const w = ctx.world;
+    // One pass collects every due slot (ascending); the last k of them become the jobs.
+    if (this.jobSlots.length < n) this.jobSlots = new Int32Array(Math.max(n, 2 * this.jobSlots.length));
+    const slots = this.jobSlots;
     let due = 0;
-    for (let s = 0; s < n; s++) if (this.tickDue(ctx, s)) due++;
+    for (let s = 0; s < n; s++) if (this.tickDue(ctx, s)) slots[due++] = s;
     const k = Math.floor(due * this.offloadShare);
     if (k < MIN_OFFLOAD_JOBS) return 0;
-    if (this.jobSlots.length < k) this.jobSlots = new Int32Array(Math.max(k, 2 * this.jobSlots.length));
-    const skip = due - k;
-    let seen = 0;
-    let j = 0;
-    for (let s = 0; s < n && j < k; s++) if (this.tickDue(ctx, s) && seen++ >= skip) this.jobSlots[j++] = s;
-    if (!this.offload!.start(w, this.perception, this.jobSlots, k)) return 0;
+    slots.copyWithin(0, due - k, due);
+    if (!this.offload!.start(w, this.perception, slots, k)) return 0;
     for (let q = 0; q < k; q++) this.jobOf[this.jobSlots[q]!] = q;
     return k;
   }

@@ -1,5 +1,13 @@
 import { DEG } from '../math/det-math';
 
+/**
+ * A buffer of `bytes` bytes for typed arrays: a SharedArrayBuffer when `shared` (readable by
+ * another thread), else a plain ArrayBuffer (typed as one either way, as typed arrays take both).
+ */
+export function newBuffer(bytes: number, shared: boolean): ArrayBuffer {
+  return (shared ? new SharedArrayBuffer(bytes) : new ArrayBuffer(bytes)) as ArrayBuffer;
+}
+
 /** Flags stored per entity slot in `World.flags`. */
 export const Flag = {
   /** The slot holds a live entity. */
@@ -114,7 +122,7 @@ export class World {
   grow(n: number): void {
     if (n <= this.capacity) return;
     const cap = Math.max(n, this.capacity * 2);
-    const buf = (bytes: number): ArrayBuffer => (this.shared ? new SharedArrayBuffer(bytes) : new ArrayBuffer(bytes)) as ArrayBuffer;
+    const buf = (bytes: number): ArrayBuffer => newBuffer(bytes, this.shared);
     const f64 = (a: Float64Array) => { const b = new Float64Array(buf(cap * 8)); b.set(a); return b; };
     const i32 = (a: Int32Array, fill = 0) => { const b = new Int32Array(buf(cap * 4)).fill(fill); b.set(a); return b; };
     const u8 = (a: Uint8Array) => { const b = new Uint8Array(buf(cap)); b.set(a); return b; };
@@ -261,7 +269,7 @@ export class World {
       for (const [key, saved] of snap.arrays) {
         const a = saved as Float64Array;
         const bytes = a.length * a.BYTES_PER_ELEMENT;
-        self[key] = new (a.constructor as Float64ArrayConstructor)((this.shared ? new SharedArrayBuffer(bytes) : new ArrayBuffer(bytes)) as ArrayBuffer);
+        self[key] = new (a.constructor as Float64ArrayConstructor)(newBuffer(bytes, this.shared));
       }
       this.generation++;
     }

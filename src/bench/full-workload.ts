@@ -4,7 +4,7 @@ import { planTiles } from '../sim/scene/scene-tiling';
 import { Simulation } from '../sim/simulation';
 import type { NeighbourIndex } from '../sim/spatial/neighbour-index';
 import { Flag } from '../sim/world/world';
-import { PerceptionThread } from '../node/perception-thread';
+import { simThreadOptions } from '../node/sim-thread';
 
 /**
  * The whole simulation as a benchmark workload: a real {@link Simulation} of a built-in scene
@@ -16,7 +16,7 @@ export class FullWorkload {
   readonly sim: Simulation;
   readonly scene: string;
 
-  /** `threads` 2: part of each step's perception on a second core (PerceptionThread); 1 (default): one thread. */
+  /** `threads` 2: part of each step's perception and realisation on a second core (SimThread); 1 (default): one thread. */
   constructor(subjects: number, seed: number, options: { scene?: string; index?: NeighbourIndex; scale?: number; threads?: 1 | 2 } = {}) {
     if (!Number.isInteger(subjects) || subjects < 0) throw new RangeError(`subjects = ${subjects}; expected a whole number >= 0`);
     this.scene = options.scene ?? 'street';
@@ -25,7 +25,7 @@ export class FullWorkload {
     const cfg = configWith({ seed, scene: this.scene, crowd });
     this.sim = new Simulation(cfg, getScene(this.scene), {
       ...(options.index ? { index: options.index } : {}),
-      ...(options.threads === 2 ? { perceptionOffload: new PerceptionThread() } : {}),
+      ...(options.threads === 2 ? simThreadOptions() : {}),
     });
   }
 
@@ -58,7 +58,7 @@ export class FullWorkload {
     return lo;
   }
 
-  /** Stops the perception thread, if any. */
+  /** Stops the second thread, if any. */
   dispose(): void {
     this.sim.dispose();
   }

@@ -18,8 +18,9 @@
  * Heap: process.memoryUsage().heapUsed after global.gc() (run with --expose-gc, as `npm run
  * bench` does), before and after --heap-steps more steps. A flat heap can hide short-lived garbage,
  * so the bytes allocated per step are printed too (see allocatedPerCall). Both are the main thread's:
- * with --threads 2 (the default) the full workload also runs a perception thread (PerceptionThread),
- * whose heap is its own and whose shared arrays (the world) live outside any heap.
+ * with --threads 2 (the default) the full workload also runs a second thread (SimThread, for part
+ * of the perception and realisation), whose heap is its own and whose shared arrays (the world,
+ * the realisation state) live outside any heap.
  */
 import { getHeapStatistics } from 'node:v8';
 import { parseArgs, usageText, UsageError, type OptionSpec } from './cli-args';
@@ -40,7 +41,7 @@ const SPEC: Record<string, OptionSpec> = {
   'reference-steps': { type: 'number', integer: true, min: 1, max: 10000, describe: 'timed steps of the reference (default 10)' },
   seed: { type: 'number', integer: true, min: 0, max: 4294967295, describe: 'seed (default 1)' },
   scene: { type: 'string', describe: 'scene of the full workload (default street)' },
-  threads: { type: 'number', integer: true, min: 1, max: 2, describe: 'threads of the full workload: 2 (default) perceives part of each step on a second core (the run is the same), 1 runs on one' },
+  threads: { type: 'number', integer: true, min: 1, max: 2, describe: 'threads of the full workload: 2 (default) perceives and realises part of each step on a second core (the run is the same), 1 runs on one' },
   help: { type: 'boolean', describe: 'this text' },
 };
 
@@ -395,7 +396,7 @@ function main(argv: string[]): number {
     printTable(rows.filter((r) => r.workload !== 'full-scaling'));
     const sc = rows.find((r) => r.workload === 'full-scaling');
     if (sc) process.stdout.write(`\nfull: cost per person ${String(sc.usPerPersonFrom)} us at ${String(sc.fromPeople)} people -> ${String(sc.usPerPersonTo)} us at ${String(sc.toPeople)} people: x${String(sc.costPerPersonGrowth)}\n`);
-    process.stdout.write(`\nperception: N agents at 0.1/m^2, 1.3 m/s, pairs within 7.6 m classified into ${PAIR_CLASSES} zone x view classes (blind cones dropped); ms/step = motion + grid rebuild + all-pairs kernel; query-path = the same via NeighbourIndex.query per agent; O(n^2) ref = BruteForceIndex (N <= ${o.referenceMax}).\nfull: Simulation of scene ${o.scene} with N ${o.size === 'people' ? 'people (subjects chosen so that the planned crowd is N)' : 'subjects'} at 60 Hz, everything on; threads 2 = part of each step's perception on a second core (the run is the same to the bit). cpu ms = process CPU time per step (mean), immune to waiting for a core on a shared machine; heap after global.gc(); alloc KB/step = median JS-heap bytes allocated by one step (garbage included).\n`);
+    process.stdout.write(`\nperception: N agents at 0.1/m^2, 1.3 m/s, pairs within 7.6 m classified into ${PAIR_CLASSES} zone x view classes (blind cones dropped); ms/step = motion + grid rebuild + all-pairs kernel; query-path = the same via NeighbourIndex.query per agent; O(n^2) ref = BruteForceIndex (N <= ${o.referenceMax}).\nfull: Simulation of scene ${o.scene} with N ${o.size === 'people' ? 'people (subjects chosen so that the planned crowd is N)' : 'subjects'} at 60 Hz, everything on; threads 2 = part of each step's perception and realisation on a second core (the run is the same to the bit). cpu ms = process CPU time per step (mean), immune to waiting for a core on a shared machine; heap after global.gc(); alloc KB/step = median JS-heap bytes allocated by one step (garbage included).\n`);
   }
   return 0;
 }

@@ -5,7 +5,7 @@
  * or a bad configuration: a message on stderr naming what is wrong, exit code 2, no output file.
  * The trace is written to a temporary file beside the target and renamed at the end.
  */
-import { PerceptionThread } from '../node/perception-thread';
+import { simThreadOptions } from '../node/sim-thread';
 import { Simulation } from '../sim/simulation';
 import { getScene, sceneNames } from '../sim/scene/scene-registry';
 import { TraceRecorder } from '../trace/trace-recorder';
@@ -24,7 +24,7 @@ const SPEC: Record<string, OptionSpec> = {
   preset: { type: 'string', choices: PRESETS, describe: 'starting configuration (default calibrated)' },
   format: { type: 'string', choices: ['json', 'ndjson'], describe: 'trace encoding (default json; ndjson streams, for long runs)' },
   progress: { type: 'boolean', describe: 'show the progress bar even when stderr is not a terminal' },
-  threads: { type: 'number', integer: true, min: 1, max: 2, describe: 'threads: 2 (default) perceives part of each step on a second core, 1 runs on one; the trace is the same' },
+  threads: { type: 'number', integer: true, min: 1, max: 2, describe: 'threads: 2 (default) perceives and realises part of each step on a second core, 1 runs on one; the trace is the same' },
   out: { type: 'string', describe: 'trace file to write' },
   help: { type: 'boolean', describe: 'show this help' },
 };
@@ -54,7 +54,7 @@ function main(argv: string[]): number {
     const file = out;
     for (const sig of ['SIGINT', 'SIGTERM'] as const) process.once(sig, () => { file.abort(); process.exit(130); });
     const t0 = Date.now();
-    const sim = new Simulation(cfg, scene, (o.threads ?? 2) === 2 ? { perceptionOffload: new PerceptionThread() } : {});
+    const sim = new Simulation(cfg, scene, (o.threads ?? 2) === 2 ? simThreadOptions() : {});
     const rec = new TraceRecorder(sim, format === 'ndjson' ? { sink: (s) => file.write(s) } : {});
     const bar = new ProgressBar(`sim ${scene.name}`, o.progress === true || process.stderr.isTTY === true);
     const steps = Math.round(seconds * cfg.stepHz);

@@ -11,6 +11,7 @@ import { CrowdSystem } from './crowd/crowd-system';
 import { IdleGazeSystem } from './behaviour/idle-gaze-system';
 import { RealisationSystem } from './realisation/realisation-system';
 import type { PerceptionOffload } from './behaviour/perception-offload';
+import type { RealisationOffload } from './realisation/realisation-offload';
 
 export interface SimulationOptions {
   /**
@@ -26,11 +27,13 @@ export interface SimulationOptions {
   guardSteps?: boolean;
   guardMaxEntities?: number;
   /**
-   * Another thread for part of each step's perception (see PerceptionOffload; in node,
-   * src/node/perception-thread.ts). The world's arrays are then shared. The run is the same to the
-   * bit with or without it. `dispose()` stops it.
+   * Another thread for part of each step's perception (see PerceptionOffload), and for the
+   * subjects in the upper slots of each step's realisation (see RealisationOffload); in node,
+   * src/node/sim-thread.ts is both (pass the same SimThread to both). The world's arrays are then
+   * shared. The run is the same to the bit with or without them. `dispose()` stops them.
    */
   perceptionOffload?: PerceptionOffload;
+  realisationOffload?: RealisationOffload;
 }
 
 /** Thrown by `Simulation.step` when a system fails; the world is the last completed step when `restored`. */
@@ -62,7 +65,7 @@ export class Simulation {
 
   constructor(config: SimConfig, scene: SceneDefinition, options: SimulationOptions = {}) {
     const cfg = parseConfig(config);
-    const world = new World(256, { shared: options.perceptionOffload !== undefined });
+    const world = new World(256, { shared: options.perceptionOffload !== undefined || options.realisationOffload !== undefined });
     this.ctx = {
       world,
       config: cfg,
@@ -80,6 +83,7 @@ export class Simulation {
     this.gaze = new IdleGazeSystem(this.ctx);
     this.realisation = new RealisationSystem(this.ctx);
     this.gaze.offload = options.perceptionOffload ?? null;
+    this.realisation.offload = options.realisationOffload ?? null;
     this.systems = [this.crowd, this.gaze, this.realisation];
     this.crowd.init(this.ctx);
     this.ctx.index.rebuild(world);
@@ -98,10 +102,14 @@ export class Simulation {
     return this.ctx.stepIndex;
   }
 
-  /** Stops the perception thread, if any (the simulation goes on without it). */
+  /** Stops the perception and realisation threads, if any (the simulation goes on without them). */
   dispose(): void {
-    this.gaze.offload?.dispose();
+    const p = this.gaze.offload;
+    const r = this.realisation.offload;
+    p?.dispose();
+    if (r !== p) r?.dispose();
     this.gaze.offload = null;
+    this.realisation.offload = null;
   }
 
   /** Subscribes to simulation events; returns an unsubscribe function. */

@@ -20,7 +20,7 @@ export interface PerceivedBatchArrays {
 
 /**
  * The perceived sets of many subjects in one step, one after another in flat typed arrays: what a
- * perception thread hands back (PerceptionOffload). Job j's entries are the fields `perceive`
+ * simulation thread hands back (PerceptionOffload). Job j's entries are the fields `perceive`
  * writes (slot, uid, kind, zone, area, view, distM, dx, dy, closingMps), in its order; `take`
  * leaves a PerceivedSet as `perceive` would have, except that the geometry of its entries (distM,
  * dx, dy, view: read only for the target a decision picks) stays here until

@@ -7,7 +7,7 @@ import type { World } from '../world/world';
  * reads only the world: positions, velocities, facings, realised head yaws, flags, owners, none of
  * which a behaviour writes during its update; so a tick that takes its perceived set from here
  * decides exactly as if it had perceived itself, and the run is the same to the bit. The node
- * implementation is src/node/perception-thread.ts; without one, every tick perceives itself.
+ * implementation is src/node/sim-thread.ts; without one, every tick perceives itself.
  */
 export interface PerceptionOffload {
   /**

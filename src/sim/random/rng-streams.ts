@@ -15,7 +15,7 @@ export class RngStreams {
   constructor(readonly seed: number | string) {}
 
   /** A new generator for the named stream; the same name always gives the same sequence. */
-  stream(name: string): Rng {
+  stream(name: string): TycheiStream {
     return new TycheiStream(seedrandom.tychei(`${this.seed}|${name}`, { state: true }).state());
   }
 }
@@ -69,6 +69,65 @@ export class TycheiStream implements Rng {
     do {
       const top = this.int32() >>> 11;
       const bot = (this.int32() >>> 0) / 0x100000000;
+      result = (top + bot) / (1 << 21);
+    } while (result === 0);
+    return result;
+  }
+
+  /** Writes the state (a, b, c, d) into `words[o..o+4)`, where a SlotTychei goes on from it. */
+  saveTo(words: Int32Array, o: number): void {
+    words[o] = this.a;
+    words[o + 1] = this.b;
+    words[o + 2] = this.c;
+    words[o + 3] = this.d;
+  }
+}
+
+/**
+ * The tychei output after the state in `words[o..o+4)` (a, b, c, d), which it advances:
+ * TycheiStream's int32 on an array instead of fields (the fields are faster for the many streams
+ * that live in objects; this form lets a state live in shared memory, see SlotTychei).
+ */
+function tycheiInt32(w: Int32Array, o: number): number {
+  let a = w[o]!;
+  let b = w[o + 1]!;
+  let c = w[o + 2]!;
+  let d = w[o + 3]!;
+  b = (b << 25) ^ (b >>> 7) ^ c;
+  c = (c - d) | 0;
+  d = (d << 24) ^ (d >>> 8) ^ a;
+  a = (a - b) | 0;
+  b = (b << 20) ^ (b >>> 12) ^ c;
+  c = (c - d) | 0;
+  d = (d << 16) ^ (c >>> 16) ^ a;
+  a = (a - b) | 0;
+  w[o] = a;
+  w[o + 1] = b;
+  w[o + 2] = c;
+  w[o + 3] = d;
+  return a;
+}
+
+/** Where SlotTychei finds its words: read at every draw, so that the holder may replace the array (growing it). */
+export interface TycheiWords {
+  readonly words: Int32Array;
+}
+
+/**
+ * A tychei stream whose state is the four int32 words at `4 * slot` of `holder.words`, so that
+ * the stream can be drawn by whichever thread holds the (shared) array: the same draws as the
+ * TycheiStream whose state was saved there (TycheiStream.saveTo), to the bit.
+ */
+export class SlotTychei implements Rng {
+  constructor(private readonly holder: TycheiWords, private readonly slot: number) {}
+
+  next(): number {
+    const w = this.holder.words;
+    const o = this.slot * 4;
+    let result: number;
+    do {
+      const top = tycheiInt32(w, o) >>> 11;
+      const bot = (tycheiInt32(w, o) >>> 0) / 0x100000000;
       result = (top + bot) / (1 << 21);
     } while (result === 0);
     return result;

@@ -7,7 +7,8 @@ export const NO_PENDING_S = -1;
 /** An unset relative position/yaw: far from anything real, so the fast path is not taken. */
 export const UNSET_FAR = 1e30;
 
-import type { Rng } from '../random/rng-streams';
+import { SlotTychei, type Rng, type TycheiWords } from '../random/rng-streams';
+import { newBuffer } from '../world/world';
 
 /**
  * Per-person controller state of gaze realisation, one slot per World slot (structure of typed
@@ -15,8 +16,12 @@ import type { Rng } from '../random/rng-streams';
  * entity whose uid is in `uid[slot]`; when the world reuses the slot for a new entity the system
  * sees a different uid and re-initialises it.
  */
-export class RealisationState {
+export class RealisationState implements TycheiWords {
   capacity = 0;
+  /** Whether the arrays live in SharedArrayBuffers (another thread realises some slots; see RealisationOffload). */
+  readonly shared: boolean;
+  /** Bumped whenever the arrays are replaced (grow), so that another thread's views can follow. */
+  generation = 0;
   /** uid the slot's state belongs to (0: none yet). */
   uid = new Int32Array(0);
 
@@ -76,20 +81,60 @@ export class RealisationState {
   blinkWakeAt = new Float64Array(0);
 
   /**
-   * Blink generator of each slot: its own stream `agent:<uid>:blink` for subjects, the shared
-   * ambient stream for everyone else (a stream per passer-by would cost a generator each).
+   * State of each subject's blink stream (`agent:<key>:blink`), four int32 words per slot at
+   * 4 * slot (SlotTychei draws it), so that the thread realising the slot can draw it.
+   */
+  blinkWords = new Int32Array(0);
+
+  /**
+   * Blink generator of each slot, as this thread draws it: a SlotTychei over `blinkWords` for
+   * subjects, the shared ambient stream for everyone else (a stream per passer-by would cost a
+   * generator each).
    */
   blinkRng: (Rng | null)[] = [];
+
+  constructor(options: { shared?: boolean } = {}) {
+    this.shared = options.shared ?? false;
+  }
+
+  /** The words of the slots' blink streams (TycheiWords, for SlotTychei). */
+  get words(): Int32Array {
+    return this.blinkWords;
+  }
+
+  /** The typed arrays by field name (to hand the shared ones to another thread, see `view`). */
+  arrays(): Record<string, ArrayBufferView> {
+    const out: Record<string, ArrayBufferView> = {};
+    for (const [k, v] of Object.entries(this)) if (ArrayBuffer.isView(v)) out[k] = v;
+    return out;
+  }
+
+  /**
+   * Another thread's view of a shared state: the same arrays (`arrays()` of the owner, with its
+   * `capacity`), and a SlotTychei over `blinkWords` as every slot's blink generator (that thread
+   * realises subjects only).
+   */
+  static view(arrays: Record<string, ArrayBufferView>, capacity: number): RealisationState {
+    const st = new RealisationState({ shared: true });
+    Object.assign(st, arrays);
+    st.capacity = capacity;
+    for (let i = 0; i < capacity; i++) st.blinkRng.push(new SlotTychei(st, i));
+    return st;
+  }
 
   /** Makes room for at least `n` slots, keeping contents. */
   grow(n: number): void {
     if (n <= this.capacity) return;
     const cap = Math.max(n, this.capacity * 2, 16);
-    const f64 = (a: Float64Array) => { const b = new Float64Array(cap); b.set(a); return b; };
-    this.uid = (() => { const b = new Int32Array(cap); b.set(this.uid); return b; })();
+    const shared = this.shared;
+    const f64 = (a: Float64Array) => { const b = new Float64Array(newBuffer(cap * 8, shared)); b.set(a); return b; };
+    const i32 = (a: Int32Array, size = cap) => { const b = new Int32Array(newBuffer(size * 4, shared)); b.set(a); return b; };
+    const u8 = (a: Uint8Array) => { const b = new Uint8Array(newBuffer(cap, shared)); b.set(a); return b; };
+    this.generation++;
+    this.uid = i32(this.uid);
     this.lastGazeStart = f64(this.lastGazeStart);
-    this.lastGazeMode = (() => { const b = new Uint8Array(cap); b.set(this.lastGazeMode); return b; })();
-    this.lastGazeTarget = (() => { const b = new Int32Array(cap).fill(-1); b.set(this.lastGazeTarget); return b; })();
+    this.lastGazeMode = u8(this.lastGazeMode);
+    this.lastGazeTarget = (() => { const b = new Int32Array(newBuffer(cap * 4, shared)).fill(-1); b.set(this.lastGazeTarget); return b; })();
     this.headStartAt = f64(this.headStartAt);
     this.headGoalYaw = f64(this.headGoalYaw);
     this.headGoalPitch = f64(this.headGoalPitch);
@@ -98,7 +143,7 @@ export class RealisationState {
     this.lastRelY = f64(this.lastRelY);
     this.lastRelH = f64(this.lastRelH);
     this.lastBodyYaw = f64(this.lastBodyYaw);
-    this.dirCache = (() => { const b = new Uint8Array(cap); b.set(this.dirCache); return b; })();
+    this.dirCache = u8(this.dirCache);
     this.dirAtanYaw = f64(this.dirAtanYaw);
     this.dirAtanPitch = f64(this.dirAtanPitch);
     this.torsoVel = f64(this.torsoVel);
@@ -109,9 +154,10 @@ export class RealisationState {
     this.blinkStart = f64(this.blinkStart);
     this.blinkEnd = f64(this.blinkEnd);
     this.blinkFrom = f64(this.blinkFrom);
-    this.pendingBlinkAt = (() => { const b = new Float64Array(cap).fill(NO_PENDING_S); b.set(this.pendingBlinkAt); return b; })();
+    this.pendingBlinkAt = (() => { const b = new Float64Array(newBuffer(cap * 8, shared)).fill(NO_PENDING_S); b.set(this.pendingBlinkAt); return b; })();
     this.nextSpontaneousAt = f64(this.nextSpontaneousAt);
     this.blinkWakeAt = f64(this.blinkWakeAt);
+    this.blinkWords = i32(this.blinkWords, 4 * cap);
     for (let i = this.blinkRng.length; i < cap; i++) this.blinkRng.push(null);
     this.capacity = cap;
   }

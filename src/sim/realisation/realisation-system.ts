@@ -1,5 +1,5 @@
 import type { SimConfig } from '../config/config-schema';
-import type { Rng } from '../random/rng-streams';
+import { SlotTychei, type Rng } from '../random/rng-streams';
 import type { EventBus } from '../events/event-bus';
 import type { SimContext, SimSystem } from '../sim-context';
 import { datan2, TWO_PI, wrapAngle } from '../math/det-math';
@@ -13,6 +13,7 @@ import { realisationParams, type RealisationParams } from './realisation-params'
 import { NEVER_PAST_S, NO_PENDING_S, RealisationState, UNSET_FAR } from './realisation-state';
 import { drawSpeedClass } from './speed-class';
 import { TorsoController } from './torso-controller';
+import { BLINK_GAZE_SHIFT, type BlinkSink, type RealisationOffload } from './realisation-offload';
 
 /** Tolerance when comparing simulated times, seconds (far below one step). */
 const TIME_EPS = 1e-9;
@@ -31,6 +32,8 @@ const CACHED_YAW = 1;
 const CACHED_PITCH = 2;
 const PERSON_MASK = Flag.active | Flag.person;
 const SUBJECT = Flag.subject;
+/** Fewest subjects of a step worth handing to the realisation offload. */
+const MIN_OFFLOAD_SUBJECTS = 64;
 
 /**
  * Gaze realisation: turns every person's gaze intention (`World.gazeMode`, `gazePoint{X,Y,H}`,
@@ -67,7 +70,7 @@ const SUBJECT = Flag.subject;
  * controller-by-controller version it replaced (tests/sim/realisation/reference-realisation.ts).
  */
 export class RealisationSystem implements SimSystem {
-  private readonly state = new RealisationState();
+  private state: RealisationState;
   private readonly profile = new AngularProfile();
   private readonly torso = new TorsoController(this.profile);
   private readonly head = new HeadController(this.profile);
@@ -77,13 +80,38 @@ export class RealisationSystem implements SimSystem {
   private readonly ambientSpeedRng: Rng;
   private readonly ambientBlinkRng: Rng;
   private readonly peaks = new Float64Array(18);
+  /** Per slot: the SlotTychei that draws a subject's blink stream from RealisationState.blinkWords. */
+  private readonly subjectRngs: SlotTychei[] = [];
 
-  constructor(ctx: SimContext) {
+  /**
+   * Another thread for the subjects in the upper slots of each step (see RealisationOffload; in
+   * node, src/node/sim-thread.ts), used while the world is shared and blink events go to
+   * subjects only. It takes about `offloadShare` of the subjects, counted from the top slot down
+   * (this thread has the passers-by besides). The run is the same to the bit with or without it.
+   */
+  offload: RealisationOffload | null = null;
+  offloadShare = 0.55;
+  /** Subjects realised in the last step (by both threads), for the next step's split. */
+  private subjectsSeen = 0;
+  /** The event bus of the current update, for `sink`. */
+  private events: EventBus | null = null;
+  /** Emits a blink the offload recorded, as `start` would have (rare: a few per subject per minute). */
+  private readonly sink: BlinkSink = (agent, start, end, cause) => {
+    const events = this.events!;
+    if (events.size > 0) events.emit({ type: 'blink', blink: { agent, start, end, cause: cause === BLINK_GAZE_SHIFT ? 'gaze-shift' : 'spontaneous' } });
+  };
+
+  /**
+   * Draws the ambient streams from `ctx.rng`; the state is shared (SharedArrayBuffers) when the
+   * world is.
+   */
+  constructor(ctx: Pick<SimContext, 'config' | 'rng' | 'world'>) {
     this.params = realisationParams(ctx.config);
     this.paramsFor = ctx.config;
     this.setPeaks(this.params);
     this.ambientSpeedRng = ctx.rng.stream('realisation:ambient:speed-class');
     this.ambientBlinkRng = ctx.rng.stream('realisation:ambient:blink');
+    this.state = new RealisationState({ shared: ctx.world.shared });
     this.state.grow(ctx.world.capacity);
   }
 
@@ -104,11 +132,87 @@ export class RealisationSystem implements SimSystem {
     const world = ctx.world;
     const st = this.state;
     if (st.capacity < world.capacity) st.grow(world.capacity);
+    const count = world.count;
+    let split = count;
+    let started = false;
+    const offload = this.offload;
+    if (offload !== null && world.shared && st.shared && !this.params.ambientEvents) {
+      split = this.splitForOffload(ctx);
+      started = split < count && offload.startRealisation(world, st, ctx.config, ctx.time, ctx.dt, split, ctx.events.size > 0);
+      if (!started) split = count;
+    }
+    let subjects = this.realise(world, ctx.time, ctx.dt, ctx.events, ctx, 0, count, split, false);
+    if (started) {
+      // Its blinks are all in slots above this thread's subjects: emitted after theirs, in slot order.
+      this.events = ctx.events;
+      try {
+        offload!.finishRealisation(this.sink);
+      } finally {
+        this.events = null;
+      }
+      subjects += this.offloaded;
+    }
+    this.subjectsSeen = subjects;
+  }
+
+  /** Subjects in the slots [split, count) that splitForOffload chose. */
+  private offloaded = 0;
+
+  /**
+   * The first slot of the subjects to hand to the offload this step: about offloadShare of last
+   * step's subjects, counted from the top slot down; each of them not yet seen is initialised
+   * here (initPerson draws only from the person's own streams, so the order does not matter).
+   * world.count when too few are worth it.
+   */
+  private splitForOffload(ctx: SimContext): number {
+    const world = ctx.world;
+    const flags = world.flags;
+    const sUid = this.state.uid;
+    const wUid = world.uid;
+    const target = Math.floor(this.subjectsSeen * this.offloadShare);
+    this.offloaded = 0;
+    if (target < MIN_OFFLOAD_SUBJECTS) return world.count;
+    let n = 0;
+    let s = world.count;
+    while (s > 0 && n < target) {
+      s--;
+      const f = flags[s]!;
+      if ((f & PERSON_MASK) !== PERSON_MASK || (f & SUBJECT) === 0) continue;
+      if (sUid[s] !== wUid[s]) this.initPerson(ctx, s);
+      n++;
+    }
+    this.offloaded = n;
+    return s;
+  }
+
+  /**
+   * For the thread of a RealisationOffload: realises the subjects in slots [from, world.count)
+   * at `time` with `state` (the main thread's, shared, every such slot initialised) and
+   * `config`, emitting their blinks on `events`. The instance is the thread's own (its scratch
+   * arrays and controllers); it must not draw a person's first sight (initPerson), which needs
+   * the main thread's streams.
+   */
+  realiseSubjects(world: World, state: RealisationState, config: SimConfig, time: number, dt: number, from: number, events: EventBus): void {
+    this.state = state;
+    if (config !== this.paramsFor) {
+      this.params = realisationParams(config);
+      this.paramsFor = config;
+      this.setPeaks(this.params);
+    }
+    this.realise(world, time, dt, events, null, from, world.count, world.count, true);
+  }
+
+  /**
+   * The realisation of the persons in slots [from, to), in ascending order, at `time`: all of
+   * them, but subjects only below `subjectsFrom` (the offload has those from there on), or
+   * subjects only. `ctx` draws the first sight of a person (initPerson); null on an offload's thread.
+   * Returns the number of subjects realised.
+   */
+  private realise(world: World, time: number, dt: number, events: EventBus, ctx: SimContext | null, from: number, to: number, subjectsFrom: number, subjectsOnly: boolean): number {
+    const st = this.state;
     const p = this.params;
-    const time = ctx.time;
-    const dt = ctx.dt;
-    const events = ctx.events;
     const ambientEvents = p.ambientEvents;
+    let subjects = 0;
     const headLatencyS = p.headLatencyS;
     const peaks = this.peaks;
     // Configuration values used per person, read once per step (same doubles, so same results).
@@ -179,10 +283,17 @@ export class RealisationSystem implements SimSystem {
     const blinks = this.blinks;
     const bio = blinks.io;
     bio[0] = time;
-    for (let slot = 0; slot < world.count; slot++) {
+    for (let slot = from; slot < to; slot++) {
       const f = flags[slot]!;
       if ((f & PERSON_MASK) !== PERSON_MASK) continue;
-      if (sUid[slot] !== wUid[slot]) this.initPerson(ctx, slot);
+      if ((f & SUBJECT) !== 0) {
+        if (slot >= subjectsFrom) continue;
+        subjects++;
+      } else if (subjectsOnly) continue;
+      if (sUid[slot] !== wUid[slot]) {
+        if (ctx === null) throw new Error(`realisation: slot ${slot} (uid ${wUid[slot]}) was not initialised before it was handed to another thread`);
+        this.initPerson(ctx, slot);
+      }
       const mode = gazeMode[slot]!;
 
       const gazeStart = gazeStartA[slot]!;
@@ -490,6 +601,7 @@ export class RealisationSystem implements SimSystem {
         } else this.blinkStep(world, slot, (f & SUBJECT) !== 0 || ambientEvents, events);
       }
     }
+    return subjects;
   }
 
   /**
@@ -540,7 +652,10 @@ export class RealisationSystem implements SimSystem {
     st.uid[slot] = uid;
     const speedRng = subject ? ctx.rng.stream(`agent:${ctx.world.streamKey[slot]}:speed-class`) : this.ambientSpeedRng;
     world.speedClass[slot] = drawSpeedClass(speedRng, ctx.config, ctx.scene.situation);
-    st.blinkRng[slot] = subject ? ctx.rng.stream(`agent:${ctx.world.streamKey[slot]}:blink`) : this.ambientBlinkRng;
+    if (subject) {
+      ctx.rng.stream(`agent:${ctx.world.streamKey[slot]}:blink`).saveTo(st.blinkWords, 4 * slot);
+      st.blinkRng[slot] = this.subjectRngs[slot] ??= new SlotTychei(st, slot);
+    } else st.blinkRng[slot] = this.ambientBlinkRng;
     // The person starts looking ahead: a gaze the behaviour already set is its first shift.
     st.lastGazeStart[slot] = world.gazeStart[slot]!;
     st.lastGazeMode[slot] = GazeMode.none;

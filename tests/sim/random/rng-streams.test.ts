@@ -1,6 +1,6 @@
 import seedrandom from 'seedrandom';
 import { describe, expect, it } from 'vitest';
-import { RngStreams, TycheiStream } from '../../../src/sim/random/rng-streams';
+import { RngStreams, SlotTychei, TycheiStream } from '../../../src/sim/random/rng-streams';
 
 describe('RngStreams', () => {
   it('each named stream draws exactly what seedrandom\'s tychei double() draws for "<seed>|<name>"', () => {
@@ -42,5 +42,31 @@ describe('RngStreams', () => {
       expect(v).toBe(prng.double());
       expect(v > 0 && v < 1).toBe(true);
     }
+  });
+
+  it('a SlotTychei goes on, to the bit, from the state a TycheiStream saved in its slot, without touching the other slots, also after the array is replaced', () => {
+    const holder = { words: new Int32Array(4 * 3) };
+    const streams = new RngStreams(42);
+    const ref = streams.stream('agent:7:blink');
+    for (let i = 0; i < 13; i++) ref.next();
+    const src = streams.stream('agent:7:blink');
+    for (let i = 0; i < 13; i++) src.next();
+    src.saveTo(holder.words, 4 * 1);
+    holder.words[0] = 11; holder.words[8] = -5;
+    const slot = new SlotTychei(holder, 1);
+    for (let i = 0; i < 10000; i++) {
+      if (i === 5000) {
+        // The holder grows: a new array with the same contents.
+        const bigger = new Int32Array(4 * 6);
+        bigger.set(holder.words);
+        holder.words = bigger;
+      }
+      const v = slot.next();
+      const r = ref.next();
+      if (v !== r) expect(v, `draw ${i}`).toBe(r);
+    }
+    expect(holder.words[0]).toBe(11);
+    expect(holder.words[8]).toBe(-5);
+    expect(Array.from(holder.words.subarray(12))).toEqual(new Array(12).fill(0));
   });
 });

@@ -1,5 +1,0 @@
-// Entry of the perception worker thread: node cannot load TypeScript by itself, and a worker does
-// not inherit the parent's tsx loader, so this plain module registers tsx and loads the worker.
-import { tsImport } from 'tsx/esm/api';
-
-await tsImport('./perception-worker.ts', import.meta.url);

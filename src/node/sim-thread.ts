@@ -215,7 +215,6 @@ export class SimThread implements PerceptionOffload, RealisationOffload {
     if (this.dead) return;
     this.dead = true;
     this.running = 0;
-    this.realising = false;
     process.stderr.write(`${why}\n`);
   }
 }

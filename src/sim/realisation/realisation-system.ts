@@ -68,6 +68,10 @@ const MIN_OFFLOAD_SUBJECTS = 64;
  * while the relative gaze point is the same to the bit, and the blink state until its wake time.
  * tests/sim/realisation/realisation-reference.test.ts holds the loop bit-identical to the
  * controller-by-controller version it replaced (tests/sim/realisation/reference-realisation.ts).
+ *
+ * With an `offload` (another thread, see RealisationOffload) the subjects in the upper slots are
+ * realised there while this thread does the rest; their blink events follow this thread's, so
+ * every event still comes in ascending slot order.
  */
 export class RealisationSystem implements SimSystem {
   private state: RealisationState;

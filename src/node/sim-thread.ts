@@ -63,13 +63,8 @@ export class SimThread implements PerceptionOffload, RealisationOffload {
   }
 
   start(world: World, params: PerceptionParams, slots: Int32Array, n: number): boolean {
-    if (this.dead || !world.shared || n <= 0) return false;
-    this.finish();
+    if (this.dead || !world.shared || n <= 0 || !this.idle()) return false;
     const c = this.ctrl;
-    if (Atomics.load(c, Ctrl.failed) === 1) {
-      this.lose('simulation thread failed; perceiving on the main thread');
-      return false;
-    }
     if (n > this.jobs.length) {
       this.jobs = new Int32Array(new SharedArrayBuffer(4 * Math.max(n, 2 * this.jobs.length)));
       this.post({ type: 'jobs', jobs: this.jobs });
@@ -94,13 +89,8 @@ export class SimThread implements PerceptionOffload, RealisationOffload {
   }
 
   startRealisation(world: World, state: RealisationState, config: SimConfig, time: number, dt: number, from: number, record: boolean): boolean {
-    if (this.dead || !world.shared || !state.shared || from >= world.count) return false;
-    this.finish();
+    if (this.dead || !world.shared || !state.shared || from >= world.count || !this.idle()) return false;
     const c = this.ctrl;
-    if (Atomics.load(c, Ctrl.failed) === 1) {
-      this.lose('simulation thread failed; realising on the main thread');
-      return false;
-    }
     this.syncWorld(world);
     if (state !== this.state || state.generation !== this.stateGeneration) {
       this.post({ type: 'realisation-state', arrays: state.arrays(), capacity: state.capacity });
@@ -130,31 +120,21 @@ export class SimThread implements PerceptionOffload, RealisationOffload {
   finishRealisation(sink: BlinkSink): void {
     if (!this.realising) return;
     this.realising = false;
-    const c = this.ctrl;
-    let waited = 0;
-    while (Atomics.load(c, Ctrl.rdone) === 0) {
-      if (Atomics.wait(c, Ctrl.rdone, 0, 50) === 'timed-out') waited += 50;
-      if (waited >= JOB_TIMEOUT_MS && Atomics.load(c, Ctrl.rdone) === 0) {
-        this.lose(`simulation thread gave no answer in ${JOB_TIMEOUT_MS / 1000} s; realising on the main thread from the next step`);
-        throw new Error(`the realisation thread gave no answer in ${JOB_TIMEOUT_MS / 1000} s`);
-      }
-    }
-    if (Atomics.load(c, Ctrl.failed) === 1) {
-      this.lose('simulation thread failed; realising on the main thread from the next step');
-      throw new Error('the realisation thread failed (its error is on stderr)');
+    if (!this.waitFor(Ctrl.rdone, 1, 'realising on the main thread from the next step')) {
+      throw new Error('the realisation thread failed or gave no answer (see stderr); the step is lost');
     }
     const b = this.blinks;
-    const n = Atomics.load(c, Ctrl.rblinks);
+    const n = Atomics.load(this.ctrl, Ctrl.rblinks);
     for (let i = 0; i < n; i++) sink(b[4 * i]!, b[4 * i + 1]!, b[4 * i + 2]!, b[4 * i + 3]!);
   }
 
   take(j: number, out: PerceivedSet): boolean {
-    if (this.dead || j >= this.running || !this.wait(j + 1)) return false;
+    if (this.dead || j >= this.running || !this.waitFor(Ctrl.done, j + 1, 'perceiving on the main thread')) return false;
     return this.batch.take(j, out);
   }
 
   finish(): void {
-    if (this.running > 0 && !this.dead) this.wait(this.running);
+    if (this.running > 0 && !this.dead) this.waitFor(Ctrl.done, this.running, 'perceiving on the main thread');
     this.running = 0;
   }
 
@@ -167,21 +147,34 @@ export class SimThread implements PerceptionOffload, RealisationOffload {
     this.port.close();
   }
 
-  /** Waits until `jobs` jobs are done; false (and the thread given up) if it failed or timed out. */
-  private wait(jobs: number): boolean {
+  /** Whether the worker is free for a new task: the last perception waited for, and the worker not failed. */
+  private idle(): boolean {
+    this.finish();
+    if (Atomics.load(this.ctrl, Ctrl.failed) === 1) {
+      this.lose('simulation thread failed; working on the main thread');
+      return false;
+    }
+    return !this.dead;
+  }
+
+  /**
+   * Waits until ctrl[at] >= value (the worker raises DONE job by job, RDONE once); false, and the
+   * thread given up (`then` says what happens instead, on stderr), if it failed or timed out.
+   */
+  private waitFor(at: number, value: number, then: string): boolean {
     const c = this.ctrl;
-    let done = Atomics.load(c, Ctrl.done);
+    let v = Atomics.load(c, at);
     let waited = 0;
-    while (done < jobs) {
-      if (Atomics.wait(c, Ctrl.done, done, 50) === 'timed-out') waited += 50;
-      done = Atomics.load(c, Ctrl.done);
-      if (waited >= JOB_TIMEOUT_MS && done < jobs) {
-        this.lose(`simulation thread gave no answer in ${JOB_TIMEOUT_MS / 1000} s; perceiving on the main thread`);
+    while (v < value) {
+      if (Atomics.wait(c, at, v, 50) === 'timed-out') waited += 50;
+      v = Atomics.load(c, at);
+      if (waited >= JOB_TIMEOUT_MS && v < value) {
+        this.lose(`simulation thread gave no answer in ${JOB_TIMEOUT_MS / 1000} s; ${then}`);
         return false;
       }
     }
     if (Atomics.load(c, Ctrl.failed) === 1) {
-      this.lose('simulation thread failed; perceiving on the main thread');
+      this.lose(`simulation thread failed; ${then}`);
       return false;
     }
     return true;

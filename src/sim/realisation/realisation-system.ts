@@ -97,6 +97,8 @@ export class RealisationSystem implements SimSystem {
   offloadShare = 0.55;
   /** Subjects realised in the last step (by both threads), for the next step's split. */
   private subjectsSeen = 0;
+  /** Subjects in the slots [split, count) that splitForOffload chose. */
+  private offloaded = 0;
   /** The event bus of the current update, for `sink`. */
   private events: EventBus | null = null;
   /** Emits a blink the offload recorded, as `start` would have (rare: a few per subject per minute). */
@@ -121,8 +123,13 @@ export class RealisationSystem implements SimSystem {
 
   /** Live configuration change: new ranges, speeds and blink values apply from the next step (speed classes already drawn stay). */
   onConfig(ctx: SimContext): void {
-    this.params = realisationParams(ctx.config);
-    this.paramsFor = ctx.config;
+    this.useConfig(ctx.config);
+  }
+
+  /** The parameters and per-class peaks of `config`. */
+  private useConfig(config: SimConfig): void {
+    this.params = realisationParams(config);
+    this.paramsFor = config;
     this.setPeaks(this.params);
   }
 
@@ -158,9 +165,6 @@ export class RealisationSystem implements SimSystem {
     }
     this.subjectsSeen = subjects;
   }
-
-  /** Subjects in the slots [split, count) that splitForOffload chose. */
-  private offloaded = 0;
 
   /**
    * The first slot of the subjects to hand to the offload this step: about offloadShare of last
@@ -198,11 +202,7 @@ export class RealisationSystem implements SimSystem {
    */
   realiseSubjects(world: World, state: RealisationState, config: SimConfig, time: number, dt: number, from: number, events: EventBus): void {
     this.state = state;
-    if (config !== this.paramsFor) {
-      this.params = realisationParams(config);
-      this.paramsFor = config;
-      this.setPeaks(this.params);
-    }
+    if (config !== this.paramsFor) this.useConfig(config);
     this.realise(world, time, dt, events, null, from, world.count, world.count, true);
   }
 

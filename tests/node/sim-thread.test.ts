@@ -1,9 +1,10 @@
 import { afterEach, describe, expect, it } from 'vitest';
 import { SimThread, simThreadOptions } from '../../src/node/sim-thread';
-import { configWith } from '../../src/sim/config/defaults';
+import { cloneJson, configWith } from '../../src/sim/config/defaults';
 import { getScene } from '../../src/sim/scene/scene-registry';
 import { Simulation } from '../../src/sim/simulation';
 import { runAndRecord } from '../../src/trace/run-and-record';
+import { TraceRecorder } from '../../src/trace/trace-recorder';
 import { serializeTrace } from '../../src/trace/trace-io';
 import type { PerceivedSet, PerceptionParams } from '../../src/sim/attention/potential-targets';
 import type { World } from '../../src/sim/world/world';
@@ -85,6 +86,35 @@ describe('SimThread: part of each step\'s perception and realisation on a second
     expect(serializeTrace(runAndRecord(simWith('street', 400, counting), 10))).toBe(plain);
     // About 20 jobs a step from the first: it had to grow, and then took most of them.
     expect(counting.taken).toBeGreaterThan(0.6 * counting.started);
+  }, 60000);
+
+  it('a live configuration change mid-run reaches the thread: the same trace as on one thread', () => {
+    /** 5 s, then faster eyes and head and twice the blink rate, then 10 s more. */
+    const record = (s: Simulation): string => {
+      const rec = new TraceRecorder(s);
+      for (let i = 0; i < 900; i++) {
+        if (i === 300) {
+          const c = cloneJson(s.config);
+          c.realisation.eyes.peakSpeedDegS *= 1.5;
+          c.realisation.head.peakSpeedDegS *= 1.5;
+          c.realisation.blinks.spontaneousPerMin *= 2;
+          expect(s.setConfig(c)).toEqual([]);
+        }
+        s.step();
+        rec.sample();
+      }
+      s.finish();
+      const t = rec.toTrace();
+      rec.dispose();
+      return serializeTrace(t);
+    };
+    const plain = record(sim('street', 400, false));
+    const counting = new Counting();
+    expect(record(simWith('street', 400, counting))).toBe(plain);
+    expect(counting.realisations).toBeGreaterThan(850);
+    // Not a vacuous change: without it the trace differs.
+    const unchanged = sim('street', 400, false);
+    expect(serializeTrace(runAndRecord(unchanged, 15))).not.toBe(plain);
   }, 60000);
 
   it('a thread that stops mid-run leaves the run the same (every tick perceives, every subject is realised on the main thread again)', () => {

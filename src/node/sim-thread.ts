@@ -18,7 +18,7 @@ import type { PerceptionOffload } from '../sim/behaviour/perception-offload';
 import type { SimConfig } from '../sim/config/config-schema';
 import type { BlinkSink, RealisationOffload } from '../sim/realisation/realisation-offload';
 import type { RealisationState } from '../sim/realisation/realisation-state';
-import type { World } from '../sim/world/world';
+import { typedArrayFields, type World } from '../sim/world/world';
 import { Ctrl, CtrlF, Task, type ToWorker } from './sim-thread-protocol';
 
 /** How long a task may take before the worker counts as lost, milliseconds. */
@@ -93,7 +93,7 @@ export class SimThread implements PerceptionOffload, RealisationOffload {
     const c = this.ctrl;
     this.syncWorld(world);
     if (state !== this.state || state.generation !== this.stateGeneration) {
-      this.post({ type: 'realisation-state', arrays: state.arrays(), capacity: state.capacity });
+      this.post({ type: 'realisation-state', arrays: typedArrayFields(state), capacity: state.capacity });
       this.state = state;
       this.stateGeneration = state.generation;
     }
@@ -183,9 +183,7 @@ export class SimThread implements PerceptionOffload, RealisationOffload {
   /** Hands the worker the world's arrays if they were replaced, and this task's count and capacity. */
   private syncWorld(world: World): void {
     if (world !== this.world || world.generation !== this.worldGeneration) {
-      const arrays: Record<string, ArrayBufferView> = {};
-      for (const [k, v] of Object.entries(world)) if (ArrayBuffer.isView(v)) arrays[k] = v;
-      this.post({ type: 'world', arrays });
+      this.post({ type: 'world', arrays: typedArrayFields(world) });
       this.world = world;
       this.worldGeneration = world.generation;
     }

@@ -102,16 +102,9 @@ export class RealisationState implements TycheiWords {
     return this.blinkWords;
   }
 
-  /** The typed arrays by field name (to hand the shared ones to another thread, see `view`). */
-  arrays(): Record<string, ArrayBufferView> {
-    const out: Record<string, ArrayBufferView> = {};
-    for (const [k, v] of Object.entries(this)) if (ArrayBuffer.isView(v)) out[k] = v;
-    return out;
-  }
-
   /**
-   * Another thread's view of a shared state: the same arrays (`arrays()` of the owner, with its
-   * `capacity`), and a SlotTychei over `blinkWords` as every slot's blink generator (that thread
+   * Another thread's view of a shared state: the same arrays (the owner's typedArrayFields, with
+   * its `capacity`), and a SlotTychei over `blinkWords` as every slot's blink generator (that thread
    * realises subjects only).
    */
   static view(arrays: Record<string, ArrayBufferView>, capacity: number): RealisationState {
@@ -127,14 +120,14 @@ export class RealisationState implements TycheiWords {
     if (n <= this.capacity) return;
     const cap = Math.max(n, this.capacity * 2, 16);
     const shared = this.shared;
-    const f64 = (a: Float64Array) => { const b = new Float64Array(newBuffer(cap * 8, shared)); b.set(a); return b; };
-    const i32 = (a: Int32Array, size = cap) => { const b = new Int32Array(newBuffer(size * 4, shared)); b.set(a); return b; };
+    const f64 = (a: Float64Array, fill = 0) => { const b = new Float64Array(newBuffer(cap * 8, shared)).fill(fill); b.set(a); return b; };
+    const i32 = (a: Int32Array, fill = 0, size = cap) => { const b = new Int32Array(newBuffer(size * 4, shared)).fill(fill); b.set(a); return b; };
     const u8 = (a: Uint8Array) => { const b = new Uint8Array(newBuffer(cap, shared)); b.set(a); return b; };
     this.generation++;
     this.uid = i32(this.uid);
     this.lastGazeStart = f64(this.lastGazeStart);
     this.lastGazeMode = u8(this.lastGazeMode);
-    this.lastGazeTarget = (() => { const b = new Int32Array(newBuffer(cap * 4, shared)).fill(-1); b.set(this.lastGazeTarget); return b; })();
+    this.lastGazeTarget = i32(this.lastGazeTarget, -1);
     this.headStartAt = f64(this.headStartAt);
     this.headGoalYaw = f64(this.headGoalYaw);
     this.headGoalPitch = f64(this.headGoalPitch);
@@ -154,10 +147,10 @@ export class RealisationState implements TycheiWords {
     this.blinkStart = f64(this.blinkStart);
     this.blinkEnd = f64(this.blinkEnd);
     this.blinkFrom = f64(this.blinkFrom);
-    this.pendingBlinkAt = (() => { const b = new Float64Array(newBuffer(cap * 8, shared)).fill(NO_PENDING_S); b.set(this.pendingBlinkAt); return b; })();
+    this.pendingBlinkAt = f64(this.pendingBlinkAt, NO_PENDING_S);
     this.nextSpontaneousAt = f64(this.nextSpontaneousAt);
     this.blinkWakeAt = f64(this.blinkWakeAt);
-    this.blinkWords = i32(this.blinkWords, 4 * cap);
+    this.blinkWords = i32(this.blinkWords, 0, 4 * cap);
     for (let i = this.blinkRng.length; i < cap; i++) this.blinkRng.push(null);
     this.capacity = cap;
   }

@@ -8,6 +8,16 @@ export function newBuffer(bytes: number, shared: boolean): ArrayBuffer {
   return (shared ? new SharedArrayBuffer(bytes) : new ArrayBuffer(bytes)) as ArrayBuffer;
 }
 
+/**
+ * The typed-array fields of `o` by name (World's and RealisationState's columns), to hand shared
+ * ones to another thread, which assigns them onto its own instance.
+ */
+export function typedArrayFields(o: object): Record<string, ArrayBufferView> {
+  const out: Record<string, ArrayBufferView> = {};
+  for (const [k, v] of Object.entries(o)) if (ArrayBuffer.isView(v)) out[k] = v;
+  return out;
+}
+
 /** Flags stored per entity slot in `World.flags`. */
 export const Flag = {
   /** The slot holds a live entity. */

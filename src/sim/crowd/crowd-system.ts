@@ -66,6 +66,7 @@ export class CrowdSystem implements SimSystem {
       Math.max(0.5, scene.pedestrians.steering.senseRadiusM), scene.pedestrians.steering.senseRadiusM);
     this.spawner = new CrowdSpawner(scene, this.layout, ctx.rng, cfg.profiles.femaleShare, this.people);
     this.steering = new PedestrianSteering(scene, this.layout, ctx.dt);
+    this.spawner.setSeatApproaches(this.steering.obstacles, scene.pedestrians.body.radiusM + scene.pedestrians.steering.obstacleMarginM);
     this.crossingBusy = new Uint8Array(Math.max(1, this.layout.plan.tiles * this.layout.crossXMin.length));
     this.openBus = new Int32Array(this.layout.plan.tiles).fill(-1);
     this.agents.grow(ctx.world.capacity);

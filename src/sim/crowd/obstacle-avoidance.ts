@@ -107,6 +107,8 @@ function addObstacleTerm(obs: StaticObstacles, o: number, io: Float64Array, p: O
     // In the way: slide along the surface toward the goal's side (left if exactly head-on).
     let tx = -ny, ty = nx;
     if (tx * gx + ty * gy < 0) { tx = -tx; ty = -ty; }
+    // Never toward a side with no room to pass (a post by the kerb): the other way round.
+    if (tx * obs.passX[o]! + ty * obs.passY[o]! < 0) { tx = -tx; ty = -ty; }
     ax += tx * s * 1.5; ay += ty * s * 1.5;
   }
   acc[0] = acc[0]! + ax; acc[1] = acc[1]! + ay;

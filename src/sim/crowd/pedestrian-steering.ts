@@ -3,7 +3,7 @@ import type { SceneDefinition } from '../scene/scene-schema';
 import { NeighbourBuffer } from '../spatial/neighbour-index';
 import type { World } from '../world/world';
 import { avoidPeople, separateHard, type AvoidanceParams } from './collision-avoidance';
-import { CrowdAgents, MAX_PATH_POINTS, PointFlag, Role } from './crowd-agents';
+import { CrowdAgents, MAX_PATH_POINTS, PathEnd, PointFlag, Role } from './crowd-agents';
 import type { CrowdLayout } from './crowd-layout';
 import { AvoidIn, avoidObstacles, pushOutOfObstacles, REACH_SLACK_M, type ObstacleParams } from './obstacle-avoidance';
 import { currentTarget, reachedTarget } from './path-following';
@@ -17,6 +17,12 @@ export const WalkResult = { walking: 0, arrived: 1 } as const;
 
 /** Exact points (spots, doors) count as reached within this distance, metres. */
 const EXACT_REACH_M = 0.2;
+/**
+ * Reach of a bus door, the end of a boarding walk, metres: people crowding one door stand a body
+ * apart around its point, and with the exact reach the two nearest stayed 0.2 m from it, each
+ * held off by the other, for the rest of the run.
+ */
+const DOOR_REACH_M = 0.6;
 /** Arrival: a walker slows down over this distance before an exact final point, metres. */
 const ARRIVE_M = 1.0;
 /** Most people a walker's contact list holds; a walker with more near it queries every step instead. */
@@ -145,6 +151,7 @@ export class PedestrianSteering {
     // The near lists: the margin plus the body (avoidance at the current point, contact tests).
     this.obstacles = new StaticObstacles(scene, this.obst.marginM + body + vmax * this.obst.lookAheadS + 0.05, this.obst.marginM + body + 0.05);
     this.walkable = new WalkableArea(scene, scene.pedestrians.body.radiusM);
+    this.obstacles.setPassSides(body, (x, y) => this.walkable.contains(x, y));
     this.clearCell = clearCells(this.obstacles, this.walkable);
     // Two people approach each other by at most twice the top speed times the steps until the next update.
     this.contactM = 2 * body + 2 * vmax * this.avoidEvery * dt + CONTACT_SLACK_M;
@@ -171,7 +178,7 @@ export class PedestrianSteering {
     let flags = this.targetOf(agents, i);
     let hold = false;
     tg[4] = lx; tg[5] = ly;
-    while (reachedTarget(tg, flags)) {
+    while (this.reached(agents, i, flags)) {
       const k = agents.pathIdx[i]!;
       if (k >= agents.pathLen[i]! - 1) return WalkResult.arrived;
       if ((flags & CROSS_WAIT) !== 0) {
@@ -265,6 +272,13 @@ export class PedestrianSteering {
       this.turnSlots[this.turnCount++] = i;
     }
     return WalkResult.walking;
+  }
+
+  /** reachedTarget for walker `i`'s current target (this.target), with the door's reach for the last point of a boarding walk. */
+  private reached(agents: CrowdAgents, i: number, flags: number): boolean {
+    const tg = this.target;
+    tg[7] = agents.pathEnd[i] === PathEnd.board && agents.pathIdx[i]! === agents.pathLen[i]! - 1 ? DOOR_REACH_M : EXACT_REACH_M;
+    return reachedTarget(tg, flags);
   }
 
   /**

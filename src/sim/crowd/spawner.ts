@@ -1,4 +1,4 @@
-import { datan2 } from '../math/det-math';
+import { datan2, dcos, dsin } from '../math/det-math';
 import type { Rng, RngStreams } from '../random/rng-streams';
 import type { SceneDefinition } from '../scene/scene-schema';
 import type { SimContext } from '../sim-context';
@@ -10,6 +10,7 @@ import { clippedNormal } from './clipped-normal';
 import { CrowdAgents, Group, MAX_PATH_POINTS, PathEnd, PointFlag, Posture, Role } from './crowd-agents';
 import type { CompiledRoute, CrowdLayout } from './crowd-layout';
 import type { PeopleGrid } from './people-grid';
+import type { StaticObstacles } from './static-obstacles';
 import type { VehicleTraffic } from './vehicle-traffic';
 
 /** A spawn point must be this clear of other people (centre to centre), metres. */
@@ -56,6 +57,13 @@ export class CrowdSpawner {
   private readonly doorY: number;
 
   /** `people`: the crowd's people grid (positions at the start of the step; empty during setup). */
+  /**
+   * Where a waiter walks to for spot s, tile coordinates (m): the spot itself, or for a seat the
+   * point in front of it (setSeatApproaches).
+   */
+  private approachX: Float64Array;
+  private approachY: Float64Array;
+
   constructor(private readonly scene: SceneDefinition, private readonly layout: CrowdLayout, rng: RngStreams, private readonly femaleShareSubjects: number, private readonly people: PeopleGrid) {
     this.spawnRng = rng.stream('crowd:spawn');
     this.subjectRng = rng.stream('crowd:subjects');
@@ -67,6 +75,8 @@ export class CrowdSpawner {
     this.subjectsLive = new Int32Array(T);
     this.othersLive = new Int32Array(T);
     this.spotOwner = new Int32Array(T * Math.max(1, layout.spots.length)).fill(-1);
+    this.approachX = new Float64Array(layout.spots.map((p) => p.x));
+    this.approachY = new Float64Array(layout.spots.map((p) => p.y));
     this.freshHead = new Int32Array(T).fill(-1);
     this.freshTiles = new Int32Array(T);
     // Doors open onto the near sidewalk, just off its kerb.
@@ -309,7 +319,8 @@ export class CrowdSpawner {
       agents.pushPoint(slot, r.xs[0]!, r.ys[0]!, 0);
       for (let k = 1; k <= bestSeg; k++) agents.pushPoint(slot, r.xs[k]!, r.ys[k]!, 0);
       agents.pushPoint(slot, qx, qy, 0);
-      agents.pushPoint(slot, spot.x, spot.y, PointFlag.exact);
+      // A seat is reached from the point in front of it (a bench is solid); settle() then sits down on it.
+      agents.pushPoint(slot, this.approachX[s]!, this.approachY[s]!, PointFlag.exact);
       agents.pathIdx[slot] = 1;
       agents.pathEnd[slot] = PathEnd.wait;
       agents.waitUntil[slot] = ctx.time + wait.minS + (wait.maxS - wait.minS) * rng.next();
@@ -323,6 +334,21 @@ export class CrowdSpawner {
     if (what !== 'none') this.attachCarry(ctx, agents, slot, what);
     if (subject) this.emit(ctx, 'spawn', slot);
     return true;
+  }
+
+  /**
+   * Sets the approach point of every seat: a seat stands in or against its bench, whose push-out
+   * and avoidance keep a walker too far from the seat itself to ever arrive (it stood in front of
+   * the bench for the rest of the run). `clearM`: body radius plus the obstacle margin, metres.
+   */
+  setSeatApproaches(obstacles: StaticObstacles, clearM: number): void {
+    const out = new Float64Array(2);
+    this.layout.spots.forEach((p, s) => {
+      if (!p.sit) return;
+      obstacles.approachOf(p.x, p.y, dcos(p.yaw), dsin(p.yaw), clearM, out);
+      this.approachX[s] = out[0]!;
+      this.approachY[s] = out[1]!;
+    });
   }
 
   /** A waiter has reached its spot: it stands or sits there. */

@@ -42,6 +42,13 @@ export class StaticObstacles {
   readonly reachM: number;
   nearStart: Int32Array;
   nearItems: Int32Array;
+  /**
+   * The side a person must pass obstacle `i` on, as a unit vector (passX[i], passY[i]), or (0, 0)
+   * when every side leaves room (see setPassSides): a post by the kerb is passed on the sidewalk's
+   * side, never between it and the road.
+   */
+  passX: Float64Array;
+  passY: Float64Array;
 
   /**
    * `reachM`: how far from an obstacle a query point may be and still need it, metres;
@@ -78,6 +85,32 @@ export class StaticObstacles {
     this.reachM = reachM;
     [this.cellStart, this.cellItems] = this.bucket(reachM);
     [this.nearStart, this.nearItems] = this.bucket(nearReachM);
+    this.passX = new Float64Array(n);
+    this.passY = new Float64Array(n);
+  }
+
+  /**
+   * Marks, for every obstacle, the sides a person of radius `radiusM` cannot pass it on: the point
+   * where the person's centre would be, touching the obstacle's bounds beside it (along +x, -x,
+   * +y, -y), is not standable (`standable` false: off the walkable area, which is already shrunk
+   * by the body's radius). The pass side is then the opposite of the blocked sides, normalised
+   * (left at (0, 0) when no side or opposite sides are blocked). Why: sliding around an obstacle
+   * on the goal's side stalls a walker pushed against the kerb behind a bollard whose gap to the
+   * road is narrower than a body, for ever (the slide and the kerb cancel).
+   */
+  setPassSides(radiusM: number, standable: (x: number, y: number) => boolean): void {
+    for (let i = 0; i < this.count; i++) {
+      const ex = this.extX[i]! + radiusM + 0.01, ey = this.extY[i]! + radiusM + 0.01;
+      const x = this.cx[i]!, y = this.cy[i]!;
+      let px = 0, py = 0;
+      if (!standable(x + ex, y)) px -= 1;
+      if (!standable(x - ex, y)) px += 1;
+      if (!standable(x, y + ey)) py -= 1;
+      if (!standable(x, y - ey)) py += 1;
+      const n = Math.sqrt(px * px + py * py);
+      this.passX[i] = n > 0 ? px / n : 0;
+      this.passY[i] = n > 0 ? py / n : 0;
+    }
   }
 
   /** The obstacles whose axis-aligned bounds grown by `reachM` overlap each cell, ascending (CSR). */
@@ -168,6 +201,32 @@ export class StaticObstacles {
     if ((dx < 0 ? -dx : dx) - this.extX[i]! > c || (dy < 0 ? -dy : dy) - this.extY[i]! > c) return true;
     const b = this.bound[i]! + c;
     return dx * dx + dy * dy > b * b;
+  }
+
+  /** Distance from the tile point (x, y) to the nearest obstacle surface, metres (negative inside one; Infinity without obstacles). Not for hot loops. */
+  clearanceAt(x: number, y: number): number {
+    const q = new Float64Array(StaticObstacles.SCRATCH);
+    let best = Infinity;
+    for (let i = 0; i < this.count; i++) {
+      q[0] = x; q[1] = y;
+      this.nearest(i, q);
+      if (q[4]! < best) best = q[4]!;
+    }
+    return best;
+  }
+
+  /**
+   * The point in front of a seat at (x, y) facing (fx, fy) (a unit vector) where a person stands
+   * before sitting down: the first point 5 cm apart along the facing whose clearance is at least
+   * `clearM` (body radius plus the avoidance margin, so nothing pushes the person off it), within
+   * 2 m; the seat itself if it is clear or no such point exists. Writes out[0], out[1].
+   */
+  approachOf(x: number, y: number, fx: number, fy: number, clearM: number, out: Float64Array): void {
+    out[0] = x; out[1] = y;
+    for (let k = 0; k <= 40; k++) {
+      const px = x + fx * 0.05 * k, py = y + fy * 0.05 * k;
+      if (this.clearanceAt(px, py) >= clearM) { out[0] = px; out[1] = py; return; }
+    }
   }
 
   /** Cell holding the tile point (q[0], q[1]) (as cellOf; numbers passed through `q`). */

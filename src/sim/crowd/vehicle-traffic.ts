@@ -19,6 +19,8 @@ const NEVER_S = 1e15;
 const UNSCHEDULED = -1;
 /** Distance of the stop line before a crossing, metres. */
 const STOP_LINE_M = 1.5;
+/** A car slower than this (m/s) at or behind its stop line yields to people at a crossing. */
+const YIELDING_MPS = 0.5;
 
 /**
  * Cars and buses in their lanes. Each lane of each tile keeps its vehicles in a queue ordered from
@@ -271,6 +273,10 @@ export class VehicleTraffic {
         if (x + hl > x0 - 0.5 && x - hl < x1 + 0.5) return true;
         const front = x + dir * hl;
         const toCross = dir > 0 ? x0 - front : front - x1;
+        // A car standing at or behind its stop line is yielding (it stops there for people on the
+        // crossing): no threat. Counting it kept a walker at the kerb, on the crossing's edge, and the
+        // car stopped for that walker, waiting for each other for the rest of the run.
+        if (v < YIELDING_MPS && toCross >= STOP_LINE_M - 0.01) continue;
         if (toCross >= 0 && toCross < (v * v) / (2 * idm.brakeMps2) + v * 1.5 + STOP_LINE_M + 1) return true;
       }
     }

@@ -4,7 +4,7 @@ import { Posture } from '../../../src/sim/crowd/crowd-agents';
 import type { Simulation } from '../../../src/sim/simulation';
 import { Kind } from '../../../src/sim/world/entity-kind';
 import { Flag } from '../../../src/sim/world/world';
-import { closePairs, offSidewalk, people, simOf, vehicles } from './crowd-probe';
+import { closePairs, offSidewalk, people, runStalls, simOf, vehicles, type StallRecord } from './crowd-probe';
 
 /**
  * The bus stop (Study 1) over 200 simulated seconds, seed 5, measured every step (zones every
@@ -121,5 +121,25 @@ describe('bus stop crowd (Study 1)', () => {
   it('phones and bags stay in their owner\'s intimate zone', () => {
     expect(carryOutside).toBe(0);
     expect(maxCarryM).toBeGreaterThan(0.2);
+  });
+});
+
+describe('bus stop crowd: nobody gets stuck (seed 2020, 900 s)', () => {
+  let r: StallRecord;
+  beforeAll(() => {
+    r = runStalls(simOf('busstop', { seed: 2020, crowd: { subjects: 9 } }), 900);
+  }, 60_000);
+
+  it('people who arrive later sit down on the bench seats (they are reached from the point in front of the bench)', () => {
+    // Before seat approaches, nobody sat down after time 0: walkers to a seat stood in front of the bench.
+    expect(r.satDown).toBeGreaterThanOrEqual(5);
+  });
+
+  it('no walker stands in one place for more than 3 minutes: door crowds board, kerb waits at the crossing end', () => {
+    // Before the door reach and yielding cars, walkers stood for up to 846 s at this seed (at a bus
+    // door, at the crossing's kerb, in front of the bench). A wait at the kerb for a gap in the slow
+    // queue behind a bus may last a couple of minutes.
+    expect(r.longestS, r.who).toBeLessThanOrEqual(180);
+    expect(r.long.filter((s) => !/@(19|20|21)\./.test(s)), 'stand-stills over 30 s away from the crossing (x 18-22 m)').toEqual([]);
   });
 });

@@ -4,6 +4,7 @@ import { StaticObstacles } from '../../../src/sim/crowd/static-obstacles';
 import { RngStreams } from '../../../src/sim/random/rng-streams';
 import { getScene } from '../../../src/sim/scene/scene-registry';
 import type { SceneDefinition } from '../../../src/sim/scene/scene-schema';
+import { WalkableArea } from '../../../src/sim/crowd/walkable-area';
 
 describe('StaticObstacles', () => {
   for (const name of ['street', 'busstop']) {
@@ -131,5 +132,46 @@ describe('obstacle avoidance: the near-list fast paths equal the plain loops to 
     }
     q[0] = g.xMin - 10; q[1] = 0;
     expect(obs.cellInside(q)).toBe(-1);
+  });
+});
+
+describe('StaticObstacles pass sides and seat approaches', () => {
+  const scene = getScene('street');
+  const obs = new StaticObstacles(scene, 1.9);
+  const walk = new WalkableArea(scene, scene.pedestrians.body.radiusM);
+  obs.setPassSides(scene.pedestrians.body.radiusM, (x, y) => walk.contains(x, y));
+  const near = (x: number, y: number) => [...Array(obs.count).keys()].find((o) => Math.hypot(obs.cx[o]! - x, obs.cy[o]! - y) < 1e-9)!;
+
+  it('a bollard by the kerb is passed on the sidewalk side (its gap to the road is narrower than a body); a free one on either', () => {
+    // Near-side bollards stand 0.3 m from the kerb (sidewalk y >= 0), far-side ones 0.3 m from theirs (y <= -4).
+    expect([obs.passX[near(4.5, 0.3)], obs.passY[near(4.5, 0.3)]]).toEqual([0, 1]);
+    expect([obs.passX[near(6, -4.3)], obs.passY[near(6, -4.3)]]).toEqual([0, -1]);
+    const busstop = getScene('busstop');
+    const o2 = new StaticObstacles(busstop, 1.9);
+    const w2 = new WalkableArea(busstop, busstop.pedestrians.body.radiusM);
+    o2.setPassSides(busstop.pedestrians.body.radiusM, (x, y) => w2.contains(x, y));
+    // The bin at (4.3, 5.6) beside the shelter stands in the open sidewalk.
+    const bin = [...Array(o2.count).keys()].find((o) => Math.hypot(o2.cx[o]! - 4.3, o2.cy[o]! - 5.6) < 1e-9)!;
+    expect([o2.passX[bin], o2.passY[bin]]).toEqual([0, 0]);
+  });
+
+  it('the slide around a bollard never heads for the kerb side, even when the goal lies that way', () => {
+    // A walker pressed against the kerb (y = 0.2) just before the bollard at (4.5, 0.3), heading on along +x.
+    const io = new Float64Array(AvoidIn.size), acc = new Float64Array(2), q = new Float64Array(StaticObstacles.SCRATCH);
+    io[AvoidIn.x] = 4.25; io[AvoidIn.y] = 0.2; io[AvoidIn.vx] = 0; io[AvoidIn.vy] = 0; io[AvoidIn.gx] = 1.3; io[AvoidIn.gy] = 0.02; io[AvoidIn.r] = 0.2;
+    avoidObstacles(obs, io, { marginM: 0.3, gainMps: 1.5, lookAheadS: 0.7 }, acc, q);
+    expect(acc[1]!).toBeGreaterThan(0.5);
+  });
+
+  it('a seat inside its bench is approached from the clear point in front of it', () => {
+    const busstop = getScene('busstop');
+    const o2 = new StaticObstacles(busstop, 1.9);
+    const out = new Float64Array(2);
+    // Seat (-2.4, 5.75), facing -y, on the bench (-1.8, 5.95) of depth 0.5: its front edge is at y = 5.7.
+    o2.approachOf(-2.4, 5.75, 0, -1, 0.5, out);
+    expect(out[0]).toBe(-2.4);
+    expect(out[1]!).toBeLessThanOrEqual(5.2 + 1e-9);
+    expect(out[1]!).toBeGreaterThan(5.1);
+    expect(o2.clearanceAt(out[0]!, out[1]!)).toBeGreaterThanOrEqual(0.5);
   });
 });

@@ -2,7 +2,7 @@ import { beforeAll, describe, expect, it } from 'vitest';
 import { Gender, Kind } from '../../../src/sim/world/entity-kind';
 import { Flag } from '../../../src/sim/world/world';
 import type { Simulation } from '../../../src/sim/simulation';
-import { binomialBound, closePairs, offSidewalk, people, simOf, vehicles } from './crowd-probe';
+import { binomialBound, closePairs, offSidewalk, people, runStalls, simOf, vehicles } from './crowd-probe';
 
 /**
  * The shopping street (Study 2) over 180 simulated seconds, seed 11: one run, measured every step,
@@ -150,4 +150,12 @@ describe('street crowd (Study 2)', () => {
     }
     expect(far).toBeGreaterThan(10);
   });
+});
+
+describe('street crowd: nobody gets stuck (seed 3708, 600 s)', () => {
+  it('no walker stands in one place for more than 5 s (a walker pushed to the kerb passes the bollards on the sidewalk side)', () => {
+    // Before pass sides, 17 walkers stood behind kerb bollards for 70-570 s at this seed.
+    const r = runStalls(simOf('street', { seed: 3708, crowd: { subjects: 16 } }), 600, 0.25, 5);
+    expect(r.long, `longest ${r.longestS} s: ${r.who}`).toEqual([]);
+  }, 60_000);
 });

@@ -136,10 +136,12 @@ describe('RealisationSystem: bit-identical results (golden digests)', () => {
     // and realisation-reference.test.ts hold it), after upstream changes: crowd avoidance at 15 Hz,
     // perception reused at gaze ends, stratified profiles and decision draws, recalibration; and
     // again (realisation unchanged) after the street's cars arrived stratified and both scenes were
-    // recalibrated (the street under the ground-on-decline floor).
+    // recalibrated (the street under the ground-on-decline floor); and again (realisation unchanged)
+    // after walkers stopped getting stuck (kerb bollards passed on the sidewalk side, seats reached
+    // from the front, a bus door's wider reach, cars at their stop line yielding).
     // Re-record it only for such upstream changes, never for a change in src/sim/realisation.
     const r = streetDigest();
     expect(r.blinks).toBeGreaterThan(10);
-    expect(r).toEqual({ hex: '7ec874d9ddd12777', blinks: 192, words: 531539 });
+    expect(r).toEqual({ hex: '741074d9f9bcbf77', blinks: 192, words: 531539 });
   });
 });

@@ -19,8 +19,8 @@ DIR=${KEEP:-$(mktemp -d /tmp/verify-fidelity.XXXXXX)}
 mkdir -p "$DIR"
 [ -f package.json ] && [ -d src/sim ] || { echo "run from the repository root" >&2; exit 2; }
 if [ "${CALIBRATE:-0}" = 1 ]; then
-  for cmd in "--scenario street --seconds 600 --seeds 12 --iterations 4 --start calibrated" \
-             "--scenario busstop --seconds 900 --seeds 12 --iterations 4 --start calibrated"; do
+  for cmd in "--scenario street --seconds 600 --seeds 24 --iterations 6 --start calibrated" \
+             "--scenario busstop --seconds 900 --seeds 24 --iterations 6 --start calibrated"; do
     t0=$(date +%s)
     echo "npm run calibrate -- $cmd" >&2
     # shellcheck disable=SC2086

@@ -56,14 +56,14 @@ export class CrowdSpawner {
   private readonly nFlows: number;
   private readonly doorY: number;
 
-  /** `people`: the crowd's people grid (positions at the start of the step; empty during setup). */
   /**
    * Where a waiter walks to for spot s, tile coordinates (m): the spot itself, or for a seat the
    * point in front of it (setSeatApproaches).
    */
-  private approachX: Float64Array;
-  private approachY: Float64Array;
+  private readonly approachX: Float64Array;
+  private readonly approachY: Float64Array;
 
+  /** `people`: the crowd's people grid (positions at the start of the step; empty during setup). */
   constructor(private readonly scene: SceneDefinition, private readonly layout: CrowdLayout, rng: RngStreams, private readonly femaleShareSubjects: number, private readonly people: PeopleGrid) {
     this.spawnRng = rng.stream('crowd:spawn');
     this.subjectRng = rng.stream('crowd:subjects');

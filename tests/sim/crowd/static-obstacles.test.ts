@@ -140,7 +140,9 @@ describe('StaticObstacles pass sides and seat approaches', () => {
   const obs = new StaticObstacles(scene, 1.9);
   const walk = new WalkableArea(scene, scene.pedestrians.body.radiusM);
   obs.setPassSides(scene.pedestrians.body.radiusM, (x, y) => walk.contains(x, y));
-  const near = (x: number, y: number) => [...Array(obs.count).keys()].find((o) => Math.hypot(obs.cx[o]! - x, obs.cy[o]! - y) < 1e-9)!;
+  /** Index of the obstacle of `o` centred at (x, y). */
+  const at = (o: StaticObstacles, x: number, y: number) => [...Array(o.count).keys()].find((i) => Math.hypot(o.cx[i]! - x, o.cy[i]! - y) < 1e-9)!;
+  const near = (x: number, y: number) => at(obs, x, y);
 
   it('a bollard by the kerb is passed on the sidewalk side (its gap to the road is narrower than a body); a free one on either', () => {
     // Near-side bollards stand 0.3 m from the kerb (sidewalk y >= 0), far-side ones 0.3 m from theirs (y <= -4).
@@ -151,7 +153,7 @@ describe('StaticObstacles pass sides and seat approaches', () => {
     const w2 = new WalkableArea(busstop, busstop.pedestrians.body.radiusM);
     o2.setPassSides(busstop.pedestrians.body.radiusM, (x, y) => w2.contains(x, y));
     // The bin at (4.3, 5.6) beside the shelter stands in the open sidewalk.
-    const bin = [...Array(o2.count).keys()].find((o) => Math.hypot(o2.cx[o]! - 4.3, o2.cy[o]! - 5.6) < 1e-9)!;
+    const bin = at(o2, 4.3, 5.6);
     expect([o2.passX[bin], o2.passY[bin]]).toEqual([0, 0]);
   });
 

@@ -2,9 +2,13 @@
  * `npm run report -- TRACE [--json]`: Table 2 (street) and Table 1 (bus stop) as the simulation
  * produced them, beside the paper's, with the distance between them, and Study 1's observations
  * as figures, computed from the trace file alone (.json or .ndjson, also one exported from the
- * browser). Bad arguments or an invalid trace: a message on stderr and exit code 2.
+ * browser). `npm run report -- TRACE TRACE ... [--json]`: several runs of one scene (seeds), pooled,
+ * with each figure's spread from run to run and on how many runs each fidelity target holds.
+ * Bad arguments or an invalid trace: a message on stderr and exit code 2.
  */
-import { buildReport, formatReport, reportJson } from '../report/trace-report';
+import { buildMultiRunReport } from '../report/across-runs';
+import { formatMultiRunReport } from '../report/multi-run-text';
+import { buildReport, formatReport, reportJson, type TraceReport } from '../report/trace-report';
 import { TraceError } from '../trace/validate-trace';
 import { parseArgs, UsageError, usageText, type OptionSpec } from './cli-args';
 import { readTraceFile } from './read-trace-file';
@@ -13,28 +17,45 @@ const SPEC: Record<string, OptionSpec> = {
   json: { type: 'boolean', describe: 'print one JSON object instead of text tables' },
   help: { type: 'boolean', describe: 'show this help' },
 };
-const USAGE = usageText('npm run report -- TRACE.json|TRACE.ndjson [--json]', SPEC);
+const USAGE = usageText('npm run report -- TRACE.json|TRACE.ndjson [TRACE ...] [--json]', SPEC);
+/** Most traces one report reads (each is parsed whole). */
+const MAX_TRACES = 1000;
+
+/** The report of one trace file; a TraceError or a read error becomes a UsageError naming the file. */
+function reportOf(file: string): TraceReport {
+  let trace;
+  try {
+    trace = readTraceFile(file);
+  } catch (e) {
+    if (e instanceof TraceError) throw new UsageError(`${file}: ${e.message}`);
+    const code = (e as NodeJS.ErrnoException).code;
+    if (code) throw new UsageError(`${file}: cannot read the file (${code})`);
+    throw e;
+  }
+  return buildReport(trace);
+}
 
 function main(argv: string[]): number {
   try {
-    const { options, positionals } = parseArgs(argv, SPEC, 1);
+    const { options, positionals } = parseArgs(argv, SPEC, MAX_TRACES);
     if (options.help) {
       process.stdout.write(`${USAGE}\n`);
       return 0;
     }
-    const file = positionals[0];
-    if (file === undefined) throw new UsageError('missing the trace file to report on');
-    let trace;
-    try {
-      trace = readTraceFile(file);
-    } catch (e) {
-      if (e instanceof TraceError) throw new UsageError(`${file}: ${e.message}`);
-      const code = (e as NodeJS.ErrnoException).code;
-      if (code) throw new UsageError(`${file}: cannot read the file (${code})`);
-      throw e;
+    if (positionals.length === 0) throw new UsageError('missing the trace file to report on');
+    if (positionals.length === 1) {
+      const report = reportOf(positionals[0]!);
+      process.stdout.write(`${options.json ? reportJson(report) : formatReport(report)}\n`);
+      return 0;
     }
-    const report = buildReport(trace);
-    process.stdout.write(`${options.json ? reportJson(report) : formatReport(report)}\n`);
+    const reports = positionals.map(reportOf);
+    let multi;
+    try {
+      multi = buildMultiRunReport(reports, positionals);
+    } catch (e) {
+      throw new UsageError(e instanceof Error ? e.message : String(e));
+    }
+    process.stdout.write(`${options.json ? JSON.stringify(multi, null, 2) : formatMultiRunReport(multi)}\n`);
     return 0;
   } catch (e) {
     if (e instanceof UsageError) {

@@ -1,5 +1,6 @@
 import { ZONE_NAMES, type ZoneName } from '../sim/config/config-schema';
 import type { Trace, TraceGaze } from '../trace/trace-format';
+import { FIDELITY_TARGETS } from './fidelity-targets';
 import { paperTable1 } from './paper-tables';
 import { isCensored } from './table2-mapping';
 
@@ -52,7 +53,7 @@ export function table1KeyOf(g: TraceGaze): string | null {
  * exposure summaries; the last summary of each subject counts), the time they looked at such
  * targets, the share and the mean gaze duration, beside the paper's numbers.
  */
-export function computeTable1(trace: Trace, minExposureS = 30): Table1Result {
+export function computeTable1(trace: Trace, minExposureS: number = FIDELITY_TARGETS.table1MinExposureS): Table1Result {
   const lastExposure = new Map<number, { time: number; exposureS: Record<string, number> }>();
   for (const x of trace.exposures) {
     const prev = lastExposure.get(x.agent);
@@ -117,7 +118,7 @@ export function summariseTable1(cells: Table1Cell[], minExposureS: number): Tabl
     wTot += c.exposureS;
     if (c.exposureS < minExposureS) continue;
     qualifying++;
-    if (Math.abs(c.shareDiff) <= 0.05) within++;
+    if (Math.abs(c.shareDiff) <= FIDELITY_TARGETS.table1ShareDiff) within++;
     maxDiff = Math.max(maxDiff ?? 0, Math.abs(c.shareDiff));
   }
   return { cells, minExposureS, qualifying, withinShare: within, maxShareDiff: maxDiff, weightedShareDiff: wTot > 0 ? wSum / wTot : null };

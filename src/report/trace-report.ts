@@ -1,4 +1,5 @@
 import type { Trace } from '../trace/trace-format';
+import { FIDELITY_TARGETS } from './fidelity-targets';
 import { computeStudy1, STUDY1_WINDOWS, type Study1Result } from './study1-report';
 import { computeTable1, type Table1Result } from './table1-report';
 import { TABLE2_MAPPING_TEXT } from './table2-mapping';
@@ -35,9 +36,9 @@ export function buildReport(trace: Trace): TraceReport {
   };
 }
 
-const pct = (v: number | null) => (v === null ? '-' : `${(v * 100).toFixed(1)}%`);
-const sec = (v: number | null, d = 2) => (v === null ? '-' : v.toFixed(d));
-const rel = (v: number | null) => (v === null ? '' : `${v >= 0 ? '+' : ''}${(v * 100).toFixed(0)}%`);
+export const pct = (v: number | null) => (v === null ? '-' : `${(v * 100).toFixed(1)}%`);
+export const sec = (v: number | null, d = 2) => (v === null ? '-' : v.toFixed(d));
+export const rel = (v: number | null) => (v === null ? '' : `${v >= 0 ? '+' : ''}${(v * 100).toFixed(0)}%`);
 
 /** Formats rows as a left/right aligned text table (first column left, others right). */
 export function textTable(header: string[], rows: string[][]): string {
@@ -51,42 +52,48 @@ function bar(v: number, max: number, width = 24): string {
   return '#'.repeat(Math.max(0, Math.min(width, n)));
 }
 
+/** Table 2's text section (table, distance, notes and the row mapping). */
+export function formatTable2Section(t2: Table2Result, mapping: readonly string[], title = 'Table 2 (street): share of gaze time per target type, camera row left out, rest renormalised'): string[] {
+  const out: string[] = ['', title];
+  if (t2.noGaze) out.push('  (no gazes in the trace: the subjects look ahead, counted as Unknown)');
+  out.push(
+    textTable(
+      ['type', 'sim time s', 'sim %', 'paper %', 'gazes', 'avg s', 'paper avg', 'diff', 'min s', 'max s', 'paper min-max', 'outside'],
+      t2.rows.map((x) => [
+        x.label, x.timeS.toFixed(1), pct(x.share), pct(x.paperShare), String(x.gazes), sec(x.meanDurationS), sec(x.paperAvgS), rel(x.meanDurationRelDiff),
+        sec(x.minDurationS), sec(x.maxDurationS), x.paperMinS === null ? '-' : `${x.paperMinS}-${x.paperMaxS}`, x.paperMinS === null ? '' : String(x.outsidePaperRange),
+      ]),
+    ),
+  );
+  out.push(`Total variation distance to the paper: ${t2.tvd.toFixed(4)} (target <= ${FIDELITY_TARGETS.table2Tvd})`);
+  out.push('Durations: gazes cut by the end of the run or the subject leaving are left out of avg/min/max ("outside": full gazes outside the paper\'s min-max).');
+  out.push('Mapping of the model onto the paper\'s rows:', ...mapping.map((m) => `  - ${m}`));
+  return out;
+}
+
+/** Table 1's text section (table, cells within bounds, note on "present"). */
+export function formatTable1Section(t1: Table1Result, title = 'Table 1 (bus stop): time on target out of time present, per proxemic zone and object/person'): string[] {
+  const out: string[] = ['', title];
+  out.push(
+    textTable(
+      ['zone', 'type', 'looked s', 'present s', 'sim %', 'paper %', 'diff pp', 'gazes', 'avg s', 'paper avg', 'diff'],
+      t1.cells.map((c) => [
+        c.zone, c.type, c.lookedS.toFixed(1), c.exposureS.toFixed(1), pct(c.share), pct(c.paperShare), c.shareDiff === null ? '-' : (c.shareDiff * 100).toFixed(1),
+        String(c.gazes), sec(c.meanDurationS), sec(c.paperAvgS), rel(c.meanDurationRelDiff),
+      ]),
+    ),
+  );
+  out.push(`Cells with >= ${t1.minExposureS} s present: ${t1.withinShare} of ${t1.qualifying} within ${FIDELITY_TARGETS.table1ShareDiff * 100} pp of the paper; largest difference ${t1.maxShareDiff === null ? '-' : `${(t1.maxShareDiff * 100).toFixed(1)} pp`}; exposure-weighted mean difference ${t1.weightedShareDiff === null ? '-' : `${(t1.weightedShareDiff * 100).toFixed(1)} pp`}`);
+  out.push('"present": seconds a target of the cell was the subject\'s single picked target of interest (the gaze that followed: the look, or the aversion after a declined look); see data/README.md, "Report mapping".');
+  return out;
+}
+
 /** The report as human-readable text: Table 2 (walking) and/or Table 1 (waiting) beside the paper, and Study 1's figures. */
 export function formatReport(r: TraceReport): string {
   const out: string[] = [];
   out.push(`Trace: scene ${r.scene} (${r.situation}), seed ${r.seed}, behaviour ${r.behaviour}, ${r.durationS.toFixed(1)} s simulated, ${r.subjects} subjects, ${r.gazes} gazes`);
-  const t2 = r.table2;
-  if (r.situation === 'walking' || t2.totalS > 0) {
-    out.push('', 'Table 2 (street): share of gaze time per target type, camera row left out, rest renormalised');
-    if (t2.noGaze) out.push('  (no gazes in the trace: the subjects look ahead, counted as Unknown)');
-    out.push(
-      textTable(
-        ['type', 'sim time s', 'sim %', 'paper %', 'gazes', 'avg s', 'paper avg', 'diff', 'min s', 'max s', 'paper min-max', 'outside'],
-        t2.rows.map((x) => [
-          x.label, x.timeS.toFixed(1), pct(x.share), pct(x.paperShare), String(x.gazes), sec(x.meanDurationS), sec(x.paperAvgS), rel(x.meanDurationRelDiff),
-          sec(x.minDurationS), sec(x.maxDurationS), x.paperMinS === null ? '-' : `${x.paperMinS}-${x.paperMaxS}`, x.paperMinS === null ? '' : String(x.outsidePaperRange),
-        ]),
-      ),
-    );
-    out.push(`Total variation distance to the paper: ${t2.tvd.toFixed(4)} (target <= 0.03)`);
-    out.push('Durations: gazes cut by the end of the run or the subject leaving are left out of avg/min/max ("outside": full gazes outside the paper\'s min-max).');
-    out.push('Mapping of the model onto the paper\'s rows:', ...r.mapping.map((m) => `  - ${m}`));
-  }
-  const t1 = r.table1;
-  if (r.situation === 'waiting' || t1.cells.some((c) => c.lookedS > 0)) {
-    out.push('', 'Table 1 (bus stop): time on target out of time present, per proxemic zone and object/person');
-    out.push(
-      textTable(
-        ['zone', 'type', 'looked s', 'present s', 'sim %', 'paper %', 'diff pp', 'gazes', 'avg s', 'paper avg', 'diff'],
-        t1.cells.map((c) => [
-          c.zone, c.type, c.lookedS.toFixed(1), c.exposureS.toFixed(1), pct(c.share), pct(c.paperShare), c.shareDiff === null ? '-' : (c.shareDiff * 100).toFixed(1),
-          String(c.gazes), sec(c.meanDurationS), sec(c.paperAvgS), rel(c.meanDurationRelDiff),
-        ]),
-      ),
-    );
-    out.push(`Cells with >= ${t1.minExposureS} s present: ${t1.withinShare} of ${t1.qualifying} within 5 pp of the paper; largest difference ${t1.maxShareDiff === null ? '-' : `${(t1.maxShareDiff * 100).toFixed(1)} pp`}; exposure-weighted mean difference ${t1.weightedShareDiff === null ? '-' : `${(t1.weightedShareDiff * 100).toFixed(1)} pp`}`);
-    out.push('"present": seconds a target of the cell was the subject\'s single picked target of interest (the gaze that followed: the look, or the aversion after a declined look); see data/README.md, "Report mapping".');
-  }
+  if (r.situation === 'walking' || r.table2.totalS > 0) out.push(...formatTable2Section(r.table2, r.mapping));
+  if (r.situation === 'waiting' || r.table1.cells.some((c) => c.lookedS > 0)) out.push(...formatTable1Section(r.table1));
   const s1 = r.study1;
   out.push('', `Study 1 observations: per subject, mean glance duration at targets and distinct targets (run split into ${STUDY1_WINDOWS} windows)`);
   const maxDur = Math.max(0, ...s1.subjects.map((s) => s.meanDurationS ?? 0));

@@ -52,10 +52,41 @@ describe('npm run report', () => {
     expect(r.stderr).toMatch(/gazes\[2\]\.direction: got "up"/);
   });
 
-  it('rejects a missing file and extra arguments (exit 2)', () => {
+  it('rejects a missing file, also among several (exit 2)', () => {
     expect(runCli('report', [join(dir, 'none.json')]).stderr).toMatch(/cannot read the file \(ENOENT\)/);
     const r = runCli('report', [json, 'other.json']);
     expect(r.code).toBe(2);
-    expect(r.stderr).toMatch(/unexpected argument "other\.json"/);
+    expect(r.stderr).toMatch(/other\.json: cannot read the file \(ENOENT\)/);
+    expect(r.stdout).toBe('');
+  });
+
+  it('pools several traces of one scene and shows their spread from run to run', () => {
+    const second = join(dir, 't2.json');
+    const t8 = syntheticTrace();
+    t8.seed = t8.config.seed = 8;
+    writeFileSync(second, serializeTrace(t8));
+    const r = runCli('report', [json, second, '--json']);
+    expect(r.code, r.stderr).toBe(0);
+    const o = JSON.parse(r.stdout);
+    const one = JSON.parse(runCli('report', [json, '--json']).stdout);
+    expect(o.runs).toBe(2);
+    expect(o.perRun.map((x: { name: string; seed: number }) => [x.name, x.seed])).toEqual([[json, one.seed], [second, 8]]);
+    // The same trace twice: pooled shares are the run's, the spread is nil.
+    expect(o.pooled.table2.shares).toEqual(one.table2.shares);
+    expect(o.acrossRuns.table2.tvd).toMatchObject({ runs: 2, sd: 0, max: one.table2.tvd });
+    const text = runCli('report', [json, second]);
+    expect(text.stdout).toMatch(/Traces: 2 runs of scene street \(walking\)/);
+    expect(text.stdout).toMatch(/Table 2 across runs/);
+  });
+
+  it('refuses to pool traces of different scenes, naming the trace (exit 2)', () => {
+    const other = join(dir, 'bus.json');
+    const bus = syntheticTrace();
+    bus.scene = bus.config.scene = 'busstop';
+    bus.situation = 'waiting';
+    writeFileSync(other, serializeTrace(bus));
+    const r = runCli('report', [json, other]);
+    expect(r.code).toBe(2);
+    expect(r.stderr).toMatch(/bus\.json: scene is "busstop" but .*t\.json's is "street"/);
   });
 });

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Held-out fidelity check of issue 7's targets on the current calibrated defaults.
 # Run from the repository root:  npm run verify-fidelity -- [SEED ...]   (default seeds 101 202 303)
-#   env: SCENES="busstop street" (default both), JOBS=2 (runs in parallel), KEEP=dir (keep reports there)
+#   env: SCENES="busstop street" (default both), JOBS=2 (runs in parallel), KEEP=dir (keep reports there),
+#        BUSSTOP_SECONDS=900 and STREET_SECONDS=600 (simulated seconds per run; the targets are stated for these),
 #        CALIBRATE=1: first recalibrate, street then bus stop (the street's fit sets the watchfulness the
 #        bus stop shares, so this order), with the commands below, and print their wall time.
 # Bus stop (9 subjects, 900 s): every Table 1 cell with exposure >= 30 s within 5 pp of the paper's
@@ -29,8 +30,8 @@ if [ "${CALIBRATE:-0}" = 1 ]; then
   done
 fi
 run_one() { # scene seed
-  local scene=$1 seed=$2 secs=900 subj=9
-  [ "$scene" = street ] && { secs=600; subj=16; }
+  local scene=$1 seed=$2 secs=${BUSSTOP_SECONDS:-900} subj=9
+  [ "$scene" = street ] && { secs=${STREET_SECONDS:-600}; subj=16; }
   local t="$DIR/$scene-$seed.json"
   if npx tsx src/cli/sim.ts --scenario "$scene" --seconds "$secs" --seed "$seed" --subjects "$subj" --out "$t" >/dev/null 2>"$DIR/$scene-$seed.err" \
     && npx tsx src/cli/report.ts "$t" --json >"$DIR/$scene-$seed.report.json" 2>>"$DIR/$scene-$seed.err"; then :; else echo "ERROR $scene seed $seed: see $DIR/$scene-$seed.err" >&2; fi

@@ -1,8 +1,8 @@
 import { FIDELITY_TARGETS } from './fidelity-targets';
 import type { TraceReport } from './trace-report';
 import { poolTable1, poolTable2 } from './pool-results';
-import type { Table1Result } from './table1-report';
-import type { Table2Result } from './table2-report';
+import type { Table1Cell, Table1Result } from './table1-report';
+import type { Table2Result, Table2RowResult } from './table2-report';
 
 /** Mean, sample standard deviation, minimum and maximum of a figure over the runs that have it. */
 export interface Spread {
@@ -105,38 +105,33 @@ export interface MultiRunReport {
   acrossRuns: AcrossRuns;
 }
 
-/** Table 1's per-run check: the compared cells and which hold. */
-function table1Checks(t1: Table1Result) {
-  const T = FIDELITY_TARGETS;
-  const cells = t1.cells.filter((c) => c.share !== null && c.exposureS >= T.table1MinExposureS);
-  const durCells = cells.filter((c) => c.paperAvgS !== null && c.meanDurationRelDiff !== null);
-  return {
-    cells,
-    durCells,
-    sharesOk: cells.every((c) => Math.abs(c.shareDiff!) <= T.table1ShareDiff),
-    durationsOk: durCells.every((c) => Math.abs(c.meanDurationRelDiff!) <= T.table1DurationRelDiff),
-  };
+/** A Table 1 cell a run is held to: it has a share and at least table1MinExposureS present. */
+const compared = (c: Table1Cell) => c.share !== null && c.exposureS >= FIDELITY_TARGETS.table1MinExposureS;
+const shareOk = (c: Table1Cell) => Math.abs(c.shareDiff!) <= FIDELITY_TARGETS.table1ShareDiff;
+/** True when the cell has no mean duration to compare (no paper average, or no full gaze) or it is within bounds. */
+const table1DurationOk = (c: Table1Cell) => c.meanDurationRelDiff === null || Math.abs(c.meanDurationRelDiff) <= FIDELITY_TARGETS.table1DurationRelDiff;
+const table2DurationOk = (x: Table2RowResult) => x.meanDurationRelDiff === null || Math.abs(x.meanDurationRelDiff) <= FIDELITY_TARGETS.table2DurationRelDiff;
+
+/** One run's Table 1 check: its compared cells, and whether every share and every mean duration among them holds. */
+function table1Check(t1: Table1Result) {
+  const cells = t1.cells.filter(compared);
+  return { cells, sharesOk: cells.every(shareOk), durationsOk: cells.every(table1DurationOk) };
 }
 
-function acrossTable1(reports: readonly TraceReport[]): NonNullable<AcrossRuns['table1']> {
-  const T = FIDELITY_TARGETS;
-  const checks = reports.map((r) => table1Checks(r.table1));
+/** One run's Table 2 check. */
+function table2Check(t2: Table2Result) {
+  return { tvdOk: t2.tvd <= FIDELITY_TARGETS.table2Tvd, durationsOk: t2.rows.every(table2DurationOk), rangeOk: t2.rows.every((x) => x.outsidePaperRange === 0) };
+}
+
+function acrossTable1(reports: readonly TraceReport[], checks: readonly ReturnType<typeof table1Check>[]): NonNullable<AcrossRuns['table1']> {
   const cells = reports[0]!.table1.cells.map((c0, i): AcrossRunsTable1Cell => {
-    const shares: number[] = [];
-    const durs: number[] = [];
-    let shareWithin = 0;
-    let durationWithin = 0;
-    for (const r of reports) {
-      const c = r.table1.cells[i]!;
-      if (c.share === null || c.exposureS < T.table1MinExposureS) continue;
-      shares.push(c.share);
-      if (Math.abs(c.shareDiff!) <= T.table1ShareDiff) shareWithin++;
-      if (c.paperAvgS !== null && c.meanDurationS !== null) {
-        durs.push(c.meanDurationS);
-        if (Math.abs(c.meanDurationRelDiff!) <= T.table1DurationRelDiff) durationWithin++;
-      }
-    }
-    return { zone: c0.zone, type: c0.type, paperShare: c0.paperShare, paperAvgS: c0.paperAvgS, share: spreadOf(shares), shareWithin, meanDurationS: spreadOf(durs), durationWithin };
+    const run = reports.map((r) => r.table1.cells[i]!).filter(compared);
+    const timed = run.filter((c) => c.meanDurationRelDiff !== null);
+    return {
+      zone: c0.zone, type: c0.type, paperShare: c0.paperShare, paperAvgS: c0.paperAvgS,
+      share: spreadOf(run.map((c) => c.share!)), shareWithin: run.filter(shareOk).length,
+      meanDurationS: spreadOf(timed.map((c) => c.meanDurationS!)), durationWithin: timed.filter(table1DurationOk).length,
+    };
   });
   return {
     cells,
@@ -146,30 +141,13 @@ function acrossTable1(reports: readonly TraceReport[]): NonNullable<AcrossRuns['
   };
 }
 
-function table2Checks(t2: Table2Result) {
-  const T = FIDELITY_TARGETS;
-  return {
-    tvdOk: t2.tvd <= T.table2Tvd,
-    durationsOk: t2.rows.every((x) => x.paperAvgS === null || x.meanDurationRelDiff === null || Math.abs(x.meanDurationRelDiff) <= T.table2DurationRelDiff),
-    rangeOk: t2.rows.every((x) => x.outsidePaperRange === 0),
-  };
-}
-
-function acrossTable2(reports: readonly TraceReport[]): NonNullable<AcrossRuns['table2']> {
-  const T = FIDELITY_TARGETS;
-  const checks = reports.map((r) => table2Checks(r.table2));
+function acrossTable2(reports: readonly TraceReport[], checks: readonly ReturnType<typeof table2Check>[]): NonNullable<AcrossRuns['table2']> {
   const rows = reports[0]!.table2.rows.map((x0, i): AcrossRunsTable2Row => {
-    const durs: number[] = [];
-    let durationWithin = 0;
-    for (const r of reports) {
-      const x = r.table2.rows[i]!;
-      if (x.paperAvgS === null || x.meanDurationS === null) continue;
-      durs.push(x.meanDurationS);
-      if (Math.abs(x.meanDurationRelDiff!) <= T.table2DurationRelDiff) durationWithin++;
-    }
+    const run = reports.map((r) => r.table2.rows[i]!);
+    const timed = run.filter((x) => x.meanDurationRelDiff !== null);
     return {
       row: x0.row, label: x0.label, paperShare: x0.paperShare, paperAvgS: x0.paperAvgS,
-      share: spreadOf(reports.map((r) => r.table2.rows[i]!.share)), meanDurationS: spreadOf(durs), durationWithin,
+      share: spreadOf(run.map((x) => x.share)), meanDurationS: spreadOf(timed.map((x) => x.meanDurationS!)), durationWithin: timed.filter(table2DurationOk).length,
     };
   });
   return {
@@ -197,6 +175,8 @@ export function buildMultiRunReport(reports: readonly TraceReport[], names: read
     }
   }
   const waiting = first.situation === 'waiting';
+  const checks1 = waiting ? reports.map((r) => table1Check(r.table1)) : [];
+  const checks2 = waiting ? [] : reports.map((r) => table2Check(r.table2));
   const checked = reports.filter((r) => r.study1.holds !== null);
   return {
     scene: first.scene,
@@ -205,8 +185,8 @@ export function buildMultiRunReport(reports: readonly TraceReport[], names: read
     runs: reports.length,
     seeds: reports.map((r) => r.seed),
     perRun: reports.map((r, i): PerRunCheck => {
-      const c1 = waiting ? table1Checks(r.table1) : null;
-      const c2 = waiting ? null : table2Checks(r.table2);
+      const c1 = checks1[i] ?? null;
+      const c2 = checks2[i] ?? null;
       return {
         name: names[i]!, seed: r.seed, durationS: r.durationS,
         table1SharesWithin: c1 && c1.sharesOk, table1DurationsWithin: c1 && c1.durationsOk,
@@ -221,8 +201,8 @@ export function buildMultiRunReport(reports: readonly TraceReport[], names: read
     },
     acrossRuns: {
       runs: reports.length,
-      table1: waiting ? acrossTable1(reports) : null,
-      table2: waiting ? null : acrossTable2(reports),
+      table1: waiting ? acrossTable1(reports, checks1) : null,
+      table2: waiting ? null : acrossTable2(reports, checks2),
       study1: waiting ? { holds: checked.filter((r) => r.study1.holds === true).length, checked: checked.length } : null,
     },
   };

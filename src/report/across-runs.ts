@@ -1,8 +1,8 @@
-import { FIDELITY_TARGETS } from './fidelity-targets';
+import { compared, FIDELITY_TARGETS, shareOk, table1Check, table1DurationOk, table2Check, table2DurationOk } from './fidelity-targets';
 import type { TraceReport } from './trace-report';
 import { poolTable1, poolTable2 } from './pool-results';
-import type { Table1Cell, Table1Result } from './table1-report';
-import type { Table2Result, Table2RowResult } from './table2-report';
+import type { Table1Result } from './table1-report';
+import type { Table2Result } from './table2-report';
 
 /** Mean, sample standard deviation, minimum and maximum of a figure over the runs that have it. */
 export interface Spread {
@@ -103,24 +103,6 @@ export interface MultiRunReport {
   /** The runs pooled as one: times and counts add (Table 1's compared cells: at least table1MinExposureS per run on average). */
   pooled: { table1: Table1Result; table2: Table2Result };
   acrossRuns: AcrossRuns;
-}
-
-/** A Table 1 cell a run is held to: it has a share and at least table1MinExposureS present. */
-const compared = (c: Table1Cell) => c.share !== null && c.exposureS >= FIDELITY_TARGETS.table1MinExposureS;
-const shareOk = (c: Table1Cell) => Math.abs(c.shareDiff!) <= FIDELITY_TARGETS.table1ShareDiff;
-/** True when the cell has no mean duration to compare (no paper average, or no full gaze) or it is within bounds. */
-const table1DurationOk = (c: Table1Cell) => c.meanDurationRelDiff === null || Math.abs(c.meanDurationRelDiff) <= FIDELITY_TARGETS.table1DurationRelDiff;
-const table2DurationOk = (x: Table2RowResult) => x.meanDurationRelDiff === null || Math.abs(x.meanDurationRelDiff) <= FIDELITY_TARGETS.table2DurationRelDiff;
-
-/** One run's Table 1 check: its compared cells, and whether every share and every mean duration among them holds. */
-function table1Check(t1: Table1Result) {
-  const cells = t1.cells.filter(compared);
-  return { cells, sharesOk: cells.every(shareOk), durationsOk: cells.every(table1DurationOk) };
-}
-
-/** One run's Table 2 check. */
-function table2Check(t2: Table2Result) {
-  return { tvdOk: t2.tvd <= FIDELITY_TARGETS.table2Tvd, durationsOk: t2.rows.every(table2DurationOk), rangeOk: t2.rows.every((x) => x.outsidePaperRange === 0) };
 }
 
 function acrossTable1(reports: readonly TraceReport[], checks: readonly ReturnType<typeof table1Check>[]): NonNullable<AcrossRuns['table1']> {

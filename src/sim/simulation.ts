@@ -13,7 +13,19 @@ import { RealisationSystem } from './realisation/realisation-system';
 import type { PerceptionOffload } from './behaviour/perception-offload';
 import type { RealisationOffload } from './realisation/realisation-offload';
 
-export interface SimulationOptions {
+/** The system that populates and moves the world (the first of each step); `init` runs once at time 0. */
+export interface CrowdDriver extends SimSystem {
+  init(ctx: SimContext): void;
+}
+
+export interface SimulationOptions<C extends CrowdDriver = CrowdSystem> {
+  /**
+   * Who populates and moves the world: by default the scene's crowd (CrowdSystem: layout, spawns,
+   * steering, traffic). `hostCrowd` (src/sim/crowd/host-crowd.ts) leaves that to the caller, who
+   * adds, moves and removes entities between steps (src/lib/idle-gaze.ts); the scene's name and
+   * situation are then all that is read of it.
+   */
+  crowd?: (ctx: SimContext) => C;
   /**
    * Neighbour index to use; defaults to the layered grid (statics indexed once, moving entities in a
    * uniform grid rebuilt each step; BruteForceIndex is the reference every index equals).
@@ -52,9 +64,9 @@ export class SimulationStepError extends Error {
  * the scene, the panel) subscribe to events and read the world after a step; they send
  * commands through methods such as `setConfig`, never by writing the state.
  */
-export class Simulation {
+export class Simulation<C extends CrowdDriver = CrowdSystem> {
   readonly ctx: SimContext;
-  readonly crowd: CrowdSystem;
+  readonly crowd: C;
   readonly gaze: IdleGazeSystem;
   readonly realisation: RealisationSystem;
   private readonly systems: SimSystem[];
@@ -63,7 +75,7 @@ export class Simulation {
   private readonly guardMax: number;
   private readonly backup = new WorldSnapshot();
 
-  constructor(config: SimConfig, scene: SceneDefinition, options: SimulationOptions = {}) {
+  constructor(config: SimConfig, scene: SceneDefinition, options: SimulationOptions<C> = {}) {
     const cfg = parseConfig(config);
     const world = new World(256, { shared: options.perceptionOffload !== undefined || options.realisationOffload !== undefined });
     this.ctx = {
@@ -79,7 +91,7 @@ export class Simulation {
     };
     this.guard = options.guardSteps ?? false;
     this.guardMax = options.guardMaxEntities ?? 20000;
-    this.crowd = new CrowdSystem(this.ctx);
+    this.crowd = options.crowd ? options.crowd(this.ctx) : (new CrowdSystem(this.ctx) as unknown as C);
     this.gaze = new IdleGazeSystem(this.ctx);
     this.realisation = new RealisationSystem(this.ctx);
     this.gaze.offload = options.perceptionOffload ?? null;

@@ -48,7 +48,7 @@ afterAll(async () => {
 describe('examples/walkers: a three.js page of its own with idle gaze from the library', () => {
   it('its characters walk, and standing still they look around: the pixels of their heads change over 5 s', async () => {
     const walking = await b.open('examples/walkers/', { waitReady: false, viewport: { width: 800, height: 500 } });
-    await walking.waitForFunction(() => (window as unknown as { walkersExample?: ExampleHook }).walkersExample?.time() > 0.5, undefined, { timeout: 30_000 });
+    await walking.waitForFunction(() => ((window as unknown as { walkersExample?: ExampleHook }).walkersExample?.time() ?? 0) > 0.5, undefined, { timeout: 30_000 });
     const a = await hook(walking);
     await walking.waitForTimeout(1500);
     const c = await hook(walking);
@@ -59,7 +59,7 @@ describe('examples/walkers: a three.js page of its own with idle gaze from the l
 
     // Standing still (?speed=0), only their gaze moves the heads: a box around each head on screen.
     const still = await b.open('examples/walkers/?speed=0', { waitReady: false, viewport: { width: 800, height: 500 } });
-    await still.waitForFunction(() => (window as unknown as { walkersExample?: ExampleHook }).walkersExample?.time() > 0.5, undefined, { timeout: 30_000 });
+    await still.waitForFunction(() => ((window as unknown as { walkersExample?: ExampleHook }).walkersExample?.time() ?? 0) > 0.5, undefined, { timeout: 30_000 });
     const { heads } = await hook(still);
     const vp = still.viewportSize()!;
     const boxes = heads.filter((h) => h.x > 30 && h.x < vp.width - 30 && h.y > 40 && h.y < vp.height - 30).map((h) => ({ x: Math.round(h.x - 16), y: Math.round(h.y - 34), width: 32, height: 36 }));

@@ -7,6 +7,7 @@ import { planTiles, tileOrigin, type TilePlan } from '../sim/scene/scene-tiling'
 import { Flag } from '../sim/world/world';
 import type { AppController, FrameSink } from './app-controller';
 import { fillHelp } from './help-popover';
+import { HumanoidPanel } from './humanoid-panel';
 import { InspectorView } from './inspector-view';
 import { MessageOverlay } from './message-overlay';
 import type { ShellLayout } from './shell-layout';
@@ -28,6 +29,8 @@ export class AppView implements FrameSink {
   readonly inspector: InspectorView;
   readonly counter: StatsCounter;
   readonly message: MessageOverlay;
+  /** The face close-up on a rigged humanoid and the humanoids near the camera. */
+  readonly humanoids: HumanoidPanel;
   private gazeMode: OverlayMode = 'all';
   private savedOverlays: Partial<Record<OverlayName, OverlayMode>> = {};
   private lastInspectorMs = -1;
@@ -49,6 +52,7 @@ export class AppView implements FrameSink {
   constructor(readonly app: AppController, readonly shell: ShellLayout, sceneLabels: { name: string; label: string }[]) {
     this.view = new SceneView(shell.canvas);
     this.message = new MessageOverlay(shell.viewport);
+    this.humanoids = new HumanoidPanel(shell.viewport, this.view);
     this.counter = new StatsCounter(shell.counter);
     this.inspector = new InspectorView(shell.inspector, () => app.select(null));
     this.toolbar = new Toolbar(shell.toolbar, app, this, sceneLabels);
@@ -142,7 +146,9 @@ export class AppView implements FrameSink {
     f.selectedSlot = app.selectedSlot();
     if (app.selectedUid !== null && f.selectedSlot < 0) app.select(null);
     const t0 = performance.now();
+    this.humanoids.beforeRender(f.world);
     this.view.render(f, app.crashed === null);
+    this.humanoids.afterRender(f.world, f.selectedSlot);
     this.frames++;
     const now = performance.now();
     this.renderMs = now - t0;

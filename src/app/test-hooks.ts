@@ -6,7 +6,7 @@ import type { AppView } from './app-view';
  * The read-only hook the end-to-end tests (and curious users in the console) use:
  * `window.__idleGaze`. Data only, no code evaluation:
  * - `app`: the AppController (commands such as `app.restart(cfg)` and `app.select(uid)` go through it);
- * - `view`: the AppView (overlay and camera modes, picking);
+ * - `view`: the AppView (overlay and camera modes, picking; `view.humanoids`: the face close-up and the humanoids near the camera);
  * - `ready`: resolves once the first frame has been drawn (rejects if the app could not start);
  * - `stats()`: { drawCalls, triangles, people, subjects, fps, simMs, simFrameMs, simMsMax, stepsPerFrameMax, renderMs, renderMsMax, behind, speedRatio,
  *   time, stepIndex, frames, paused, crashed, selectedUid, scene };

@@ -59,8 +59,10 @@ export class PeopleView {
   private readonly lids: InstancedPool;
   private readonly markers: InstancedPool;
   private readonly pools: InstancedPool[];
-  /** Number of people drawn in the last update. */
+  /** Number of people drawn in the last update (those drawn by someone else, `hidden`, included). */
   people = 0;
+  /** Slots drawn by another view (a rigged humanoid stands there): 1 skips the figure; null draws everyone. */
+  hidden: Uint8Array | null = null;
   /** Current level of detail (see FigureDetail); switches at LOW_DETAIL_PEOPLE. */
   detail: FigureDetail = 'high';
   private readonly geometries: Record<FigureDetail, BufferGeometry[]>;
@@ -135,9 +137,12 @@ export class PeopleView {
     let nL = 0;
     const { flags, posX, posY, bodyYaw, torsoYaw, headYaw, headPitch, eyeYaw, eyePitch, lid, height, gender, uid } = world;
     const needed = Flag.active | Flag.person;
+    const hidden = this.hidden;
+    let nHidden = 0;
     for (let i = 0; i < n; i++) {
       const f = flags[i]!;
       if ((f & needed) !== needed) continue;
+      if (hidden !== null && hidden[i] === 1) { nHidden++; continue; }
       const fit = fitFigure(height[i]!, this.seatedHeightM, this.fit);
       const seated = fit.seated;
       const s = fit.scale;
@@ -216,7 +221,7 @@ export class PeopleView {
     this.eyes.commit(nE);
     this.lids.commit(nL);
     this.markers.commit(nMk);
-    this.people = nT;
+    this.people = nT + nHidden;
   }
 
   dispose(): void {

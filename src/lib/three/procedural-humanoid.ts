@@ -18,8 +18,11 @@ export interface ProceduralHumanoidOptions {
 const BASE_HEIGHT_M = 1.75;
 /** Eyeball radius, metres (an adult's is about 12 mm). */
 const EYE_R = 0.012;
-/** How far a closing upper lid turns down over the eye, radians (open: the cap covers the top 65 degrees). */
-const LID_CLOSE_RAD = (80 * Math.PI) / 180;
+/** An open upper lid covers the eyeball's top LID_OPEN_RAD (from the top); closing adds LID_CLOSE_RAD at its edge, radians. */
+const LID_OPEN_RAD = (65 * Math.PI) / 180;
+const LID_CLOSE_RAD = (85 * Math.PI) / 180;
+/** Lid radius over the eyeball's: clear of the eyeball (and the iris) all through a blink's straight-line morph. */
+const LID_R = 1.3;
 
 /**
  * The skeleton: VRM humanoid bone names, parent, and the joint's offset from its parent in metres
@@ -102,14 +105,15 @@ export function createProceduralHumanoid(options: ProceduralHumanoidOptions = {}
     at('leftLowerLeg', limb(0.05, 0.33)), at('rightLowerLeg', limb(0.05, 0.33)),
     at('leftFoot', new BoxGeometry(0.09, 0.06, 0.24), 0, -0.05, 0.05), at('rightFoot', new BoxGeometry(0.09, 0.06, 0.24), 0, -0.05, 0.05),
   ];
-  const hair: Part[] = [at('head', new SphereGeometry(0.104, 24, 10, 0, Math.PI * 2, 0, Math.PI * 0.42).scale(0.95, 1.1, 1.05), 0, 0.1, -0.005)];
+  // Hair: a cap just outside the head's ellipsoid (same centre), down to the forehead.
+  const hair: Part[] = [at('head', new SphereGeometry(0.1, 24, 10, 0, Math.PI * 2, 0, Math.PI * 0.4).scale(0.92 * 1.05, 1.1 * 1.04, 1.05), 0, 0.1, 0.005)];
   const eyeWhite: Part[] = [at('leftEye', new SphereGeometry(EYE_R, 16, 12)), at('rightEye', new SphereGeometry(EYE_R, 16, 12))];
   const iris: Part[] = [
     at('leftEye', new SphereGeometry(EYE_R * 0.5, 12, 8).scale(1, 1, 0.5), 0, 0, EYE_R * 0.9),
     at('rightEye', new SphereGeometry(EYE_R * 0.5, 12, 8).scale(1, 1, 0.5), 0, 0, EYE_R * 0.9),
   ];
   // Upper lids: the front half of a cap over each eyeball, on the head (they do not turn with the eye).
-  const lidCap = () => new SphereGeometry(EYE_R * 1.15, 16, 8, 0, Math.PI, 0, (65 * Math.PI) / 180);
+  const lidCap = () => new SphereGeometry(EYE_R * LID_R, 16, 8, 0, Math.PI, 0, LID_OPEN_RAD);
   const lids: Part[] = [at('leftEye', lidCap()), at('rightEye', lidCap())].map((p) => ({ ...p, bone: 'head' }));
   const groups = [skin, shirt, trousers, hair, eyeWhite, iris, lids];
   const boneList = BONES.map(([name]) => bones.get(name)!);
@@ -148,34 +152,42 @@ function rigid(g: BufferGeometry, bone: number): BufferGeometry {
 }
 
 /**
- * The two blink morph targets (relative): the vertices of each upper lid turned down about the
- * left-right axis through its eyeball's centre by LID_CLOSE_RAD, so that the lid covers the eye;
- * every other vertex stays. `merged` are the material groups in order (the lids last).
+ * The two blink morph targets (relative, positions and normals): each upper lid slides down over
+ * its eyeball, every vertex's angle from the top (about the eyeball's centre) stretched from
+ * LID_OPEN_RAD to LID_OPEN_RAD + LID_CLOSE_RAD at the edge, so the closed lid covers the eye from
+ * above; every other vertex stays. `merged` are the material groups in order (the lids last).
  */
 function addBlinkMorphs(geometry: BufferGeometry, merged: BufferGeometry[], lids: Part[], world: Map<string, [number, number, number]>): void {
   const pos = geometry.getAttribute('position') as BufferAttribute;
+  const nor = geometry.getAttribute('normal') as BufferAttribute;
   const total = pos.count;
   let start = 0;
   for (let i = 0; i < merged.length - 1; i++) start += merged[i]!.getAttribute('position').count;
-  const left = new Float32Array(total * 3);
-  const right = new Float32Array(total * 3);
-  const c = Math.cos(LID_CLOSE_RAD), s = Math.sin(LID_CLOSE_RAD);
+  const left = new Float32Array(total * 3), right = new Float32Array(total * 3);
+  const leftN = new Float32Array(total * 3), rightN = new Float32Array(total * 3);
+  const stretch = (LID_OPEN_RAD + LID_CLOSE_RAD) / LID_OPEN_RAD;
   const eyes = ['leftEye', 'rightEye'];
   let v = start;
   lids.forEach((lid, li) => {
-    const n = lid.geometry.getAttribute('position').count;
+    // The merged lid is the part made non-indexed (see rigid).
+    const n = lid.geometry.index ? lid.geometry.index.count : lid.geometry.getAttribute('position').count;
     const o = world.get(eyes[li]!)!;
-    const out = li === 0 ? left : right;
+    const out = li === 0 ? left : right, outN = li === 0 ? leftN : rightN;
     for (let j = 0; j < n; j++, v++) {
-      const y = pos.getY(v) - o[1], z = pos.getZ(v) - o[2];
-      // Rotation about +X by the closing angle: +Y turns toward +Z (the lid comes down in front).
-      out[v * 3 + 1] = y * c - z * s - y;
-      out[v * 3 + 2] = y * s + z * c - z;
+      const x = pos.getX(v) - o[0], y = pos.getY(v) - o[1], z = pos.getZ(v) - o[2];
+      const r = Math.hypot(x, y, z), h = Math.hypot(x, z);
+      const t = Math.atan2(h, y) * stretch;
+      // Same azimuth and radius, the angle from the top stretched (a sphere's normal is its radius).
+      const k = h > 0 ? Math.sin(t) / h : 0;
+      const cx = x * k * r, cy = r * Math.cos(t), cz = z * k * r;
+      out[v * 3] = cx - x; out[v * 3 + 1] = cy - y; out[v * 3 + 2] = cz - z;
+      outN[v * 3] = cx / r - nor.getX(v); outN[v * 3 + 1] = cy / r - nor.getY(v); outN[v * 3 + 2] = cz / r - nor.getZ(v);
     }
   });
   const l = new Float32BufferAttribute(left, 3), r = new Float32BufferAttribute(right, 3);
   l.name = BLINK_MORPHS.left;
   r.name = BLINK_MORPHS.right;
   geometry.morphAttributes.position = [l, r];
+  geometry.morphAttributes.normal = [new Float32BufferAttribute(leftN, 3), new Float32BufferAttribute(rightN, 3)];
   geometry.morphTargetsRelative = true;
 }

@@ -1,4 +1,5 @@
 import type { Object3D } from 'three';
+import { createProceduralHumanoid } from '../../../src/lib/three';
 import { GLTFExporter } from 'three/examples/jsm/exporters/GLTFExporter.js';
 import { GLTFLoader, type GLTF } from 'three/examples/jsm/loaders/GLTFLoader.js';
 
@@ -52,4 +53,31 @@ export function editGlbJson(glb: ArrayBuffer, edit: (json: Record<string, unknow
   out.set(text, 20);
   out.set(bin, 20 + text.length);
   return out.buffer;
+}
+
+/**
+ * A minimal VRM 1.0 made from the built-in humanoid: its GLB plus the VRMC_vrm extension (meta,
+ * humanoid bones by node, blink expressions bound to the lid morph targets, a bone look-at whose
+ * range maps pass angles through unchanged), so that three-vrm can be tested without a download.
+ */
+export async function makeTestVrm(): Promise<ArrayBuffer> {
+  return editGlbJson(await exportGlb(createProceduralHumanoid()), (json) => {
+    const nodes = json.nodes as { name?: string; mesh?: number }[];
+    const node = (name: string) => nodes.findIndex((n) => n.name === name);
+    const human = ['hips', 'spine', 'chest', 'upperChest', 'neck', 'head', 'leftEye', 'rightEye', 'leftUpperLeg', 'leftLowerLeg', 'leftFoot', 'rightUpperLeg', 'rightLowerLeg', 'rightFoot',
+      'leftShoulder', 'leftUpperArm', 'leftLowerArm', 'leftHand', 'rightShoulder', 'rightUpperArm', 'rightLowerArm', 'rightHand'];
+    const body = nodes.findIndex((n) => n.mesh !== undefined);
+    const bind = (index: number) => ({ morphTargetBinds: [{ node: body, index, weight: 1 }], isBinary: false });
+    const pass = { inputMaxValue: 90, outputScale: 90 };
+    json.extensionsUsed = [...((json.extensionsUsed as string[]) ?? []), 'VRMC_vrm'];
+    json.extensions = {
+      VRMC_vrm: {
+        specVersion: '1.0',
+        meta: { name: 'procedural humanoid', authors: ['idle gaze sandbox'], licenseUrl: 'https://vrm.dev/licenses/1.0/' },
+        humanoid: { humanBones: Object.fromEntries(human.map((h) => [h, { node: node(h) }])) },
+        expressions: { preset: { blink: bind(0), blinkLeft: bind(0), blinkRight: bind(1) } },
+        lookAt: { type: 'bone', offsetFromHeadBone: [0, 0.11, 0.09], rangeMapHorizontalInner: pass, rangeMapHorizontalOuter: pass, rangeMapVerticalDown: pass, rangeMapVerticalUp: pass },
+      },
+    };
+  });
 }

@@ -8,7 +8,7 @@ import { calibratedPreset } from '../../../src/report/calibrated-defaults';
 import { getScene } from '../../../src/sim/scene/scene-registry';
 import { Simulation } from '../../../src/sim/simulation';
 import { Flag } from '../../../src/sim/world/world';
-import { editGlbJson, exportGlb, loadGlb } from './gltf-in-node';
+import { exportGlb, loadGlb, makeTestVrm } from './gltf-in-node';
 
 const DEG = Math.PI / 180;
 const UP = new Vector3(0, 1, 0);
@@ -209,28 +209,7 @@ describe('HumanoidGaze: a rigged humanoid driven by the realised angles', () => 
   });
 
   it('works with a VRM 1.0 loaded by @pixiv/three-vrm: normalised bones, look-at eyes, blink expressions', async () => {
-    // A minimal VRM made from the built-in humanoid: its GLB plus the VRMC_vrm extension (meta,
-    // humanoid bones by node, blink expressions bound to the lid morph targets, a bone look-at
-    // whose range maps pass angles through unchanged).
-    const glb = editGlbJson(await exportGlb(createProceduralHumanoid()), (json) => {
-      const nodes = json.nodes as { name?: string; mesh?: number }[];
-      const node = (name: string) => nodes.findIndex((n) => n.name === name);
-      const human = ['hips', 'spine', 'chest', 'upperChest', 'neck', 'head', 'leftEye', 'rightEye', 'leftUpperLeg', 'leftLowerLeg', 'leftFoot', 'rightUpperLeg', 'rightLowerLeg', 'rightFoot',
-        'leftShoulder', 'leftUpperArm', 'leftLowerArm', 'leftHand', 'rightShoulder', 'rightUpperArm', 'rightLowerArm', 'rightHand'];
-      const body = nodes.findIndex((n) => n.mesh !== undefined);
-      const bind = (index: number) => ({ morphTargetBinds: [{ node: body, index, weight: 1 }], isBinary: false });
-      const pass = { inputMaxValue: 90, outputScale: 90 };
-      json.extensionsUsed = [...((json.extensionsUsed as string[]) ?? []), 'VRMC_vrm'];
-      json.extensions = {
-        VRMC_vrm: {
-          specVersion: '1.0',
-          meta: { name: 'procedural humanoid', authors: ['idle gaze sandbox'], licenseUrl: 'https://vrm.dev/licenses/1.0/' },
-          humanoid: { humanBones: Object.fromEntries(human.map((h) => [h, { node: node(h) }])) },
-          expressions: { preset: { blink: bind(0), blinkLeft: bind(0), blinkRight: bind(1) } },
-          lookAt: { type: 'bone', offsetFromHeadBone: [0, 0.11, 0.09], rangeMapHorizontalInner: pass, rangeMapHorizontalOuter: pass, rangeMapVerticalDown: pass, rangeMapVerticalUp: pass },
-        },
-      };
-    });
+    const glb = await makeTestVrm();
     const gltf = await loadGlb(glb, (l) => l.register((parser) => new VRMLoaderPlugin(parser)));
     const vrm = gltf.userData.vrm as VRM;
     expect(vrm).toBeDefined();

@@ -151,6 +151,24 @@ describe('HumanoidGaze: a rigged humanoid driven by the realised angles', () => 
     }
   });
 
+  it('closes eyelid bones when the model has no blink morph targets', () => {
+    const h = createProceduralHumanoid();
+    const head = h.getObjectByName('head')!;
+    const lids = (['leftUpperEyelid', 'rightUpperEyelid'] as const).map((name) => { const b = new Bone(); b.name = name; head.add(b); return b; });
+    const rig = new HumanoidGaze(h, { blink: null, eyelidCloseDeg: 40 });
+    expect(rig.drivesLids).toBe(true);
+    h.updateMatrixWorld(true);
+    const rest = lids.map((b) => rotationIn(h, b).clone());
+    for (const lid of [0, 0.5, 1]) {
+      rig.apply({ torsoYaw: 0.1, headYaw: 0.3, headPitch: -0.1, eyeYaw: 0, eyePitch: 0, lid });
+      h.updateMatrixWorld(true);
+      const headTurn = yawPitch(new Vector3(0, 0, 1), 0.4, -0.1);
+      // Each lid turns with the head, then down about the left-right axis by lid x 40 degrees.
+      const want = headTurn.clone().multiply(new Quaternion().setFromAxisAngle(new Vector3(-1, 0, 0), -40 * DEG * lid));
+      lids.forEach((b, i) => expect(rotationIn(h, b).multiply(rest[i]!.clone().invert()).angleTo(want) / DEG).toBeLessThan(1e-3));
+    }
+  });
+
   it('respects a rest pose with arbitrary bone axes (Mixamo names, `mixamorig:` prefixed), and the pose an animation wrote', () => {
     const h = cloneSkinned(createProceduralHumanoid());
     const mixamo: Record<string, string> = { hips: 'Hips', spine: 'Spine', chest: 'Spine1', upperChest: 'Spine2', neck: 'Neck', head: 'Head', leftEye: 'LeftEye', rightEye: 'RightEye' };

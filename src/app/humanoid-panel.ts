@@ -95,6 +95,7 @@ export class HumanoidPanel {
 
   /** Before the scene is drawn: humanoids on the subjects near the camera, their block figures hidden. */
   beforeRender(world: World): void {
+    if (!this.crowd.enabled && this.view.people.hidden === null) return;
     this.mask = this.crowd.update(world, this.view.rig.camera, this.view.people.seatedHeightM, this.mask);
     this.view.people.hidden = this.crowd.enabled ? this.mask : null;
   }

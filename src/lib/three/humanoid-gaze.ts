@@ -77,6 +77,10 @@ export interface VRMLike {
   meta?: { metaVersion?: string } | null;
 }
 
+function clamp(x: number, lo: number, hi: number): number {
+  return x < lo ? lo : x > hi ? hi : x;
+}
+
 /** Roles of the driven nodes, in the order their targets are built. */
 const ROLE = { none: 0, spine: 1, chest: 2, upperChest: 3, neck: 4, head: 5, leftEye: 6, rightEye: 7, leftUpperEyelid: 8, rightUpperEyelid: 9 } as const;
 
@@ -206,7 +210,6 @@ export class HumanoidGaze {
   /** Turns the bones and closes the lids for `a` (clamped to the limits). */
   apply(a: GazeAngles): void {
     const L = this.limitsDeg;
-    const clamp = (x: number, lo: number, hi: number) => (x < lo ? lo : x > hi ? hi : x);
     const T = clamp(a.torsoYaw, -L.torsoYaw * DEG, L.torsoYaw * DEG);
     const hy = clamp(a.headYaw, -L.headYaw * DEG, L.headYaw * DEG);
     const hp = clamp(a.headPitch, -L.headDown * DEG, L.headUp * DEG);

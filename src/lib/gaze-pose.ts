@@ -1,26 +1,29 @@
 import { GAZE_MODE_NAMES, type GazeModeName, type World } from '../sim/world/world';
 
 /**
- * What the library reports of one person after a step: where its gaze goes and the realised
- * angles that get it there, radians (yaw positive to the left, pitch positive up), each relative
- * to the part below it as in the simulation: torso to the body facing, head to the torso, eyes
- * to the head; lid closure 0 open to 1 closed.
+ * The realised angles of one person, radians (yaw positive to the left, pitch positive up), each
+ * relative to the part below it as in the simulation: torso to the body facing, head to the torso,
+ * eyes to the head; lid closure 0 open to 1 closed (above 0: mid-blink). What the three.js adapter
+ * takes (a trace's track holds the same).
  */
-export interface GazePose {
+export interface RealisedAngles {
+  torsoYaw: number;
+  headYaw: number;
+  headPitch: number;
+  eyeYaw: number;
+  eyePitch: number;
+  lid: number;
+}
+
+/** What the library reports of one person after a step: where its gaze goes, and the realised angles that get it there. */
+export interface GazePose extends RealisedAngles {
   /** What the gaze is directed at: `entity` (see `target`), a direction (ground, ahead, left, right, otherSide, random) or none. */
   mode: GazeModeName;
   /** id of the entity looked at (mode `entity`), else null. */
   target: string | null;
   /** The world point the gaze aims at: ground (x, y) and height h, metres. */
   point: { x: number; y: number; h: number };
-  torsoYaw: number;
-  headYaw: number;
-  headPitch: number;
-  eyeYaw: number;
-  eyePitch: number;
-  /** Eyelid closure, 0 open to 1 closed (above 0: mid-blink). */
-  lid: number;
-  /** Body facing the host gave, radians (the angles above turn from it). */
+  /** Body facing the host gave, radians (the angles turn from it). */
   facing: number;
 }
 
@@ -37,12 +40,18 @@ export function readGazePose(w: World, slot: number, idOf: (slot: number) => str
   out.point.x = w.gazePointX[slot]!;
   out.point.y = w.gazePointY[slot]!;
   out.point.h = w.gazePointH[slot]!;
+  out.facing = w.bodyYaw[slot]!;
+  readRealisedAngles(w, slot, out);
+  return out;
+}
+
+/** Reads the realised angles of the person in `slot` into `out`. */
+export function readRealisedAngles<T extends RealisedAngles>(w: World, slot: number, out: T): T {
   out.torsoYaw = w.torsoYaw[slot]!;
   out.headYaw = w.headYaw[slot]!;
   out.headPitch = w.headPitch[slot]!;
   out.eyeYaw = w.eyeYaw[slot]!;
   out.eyePitch = w.eyePitch[slot]!;
   out.lid = w.lid[slot]!;
-  out.facing = w.bodyYaw[slot]!;
   return out;
 }

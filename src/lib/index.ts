@@ -4,7 +4,7 @@
  */
 export { IdleGaze, type HostBlink, type HostGaze, type IdleGazeEventName, type IdleGazeEvents, type IdleGazeOptions } from './idle-gaze';
 export { HostInputError, type EntityUpdate, type GroundVector, type ObjectKind, type ObjectSpec, type PersonSpec } from './host-entities';
-export { newGazePose, type GazePose } from './gaze-pose';
+export { newGazePose, type GazePose, type RealisedAngles } from './gaze-pose';
 export type { PresetName } from '../ui/presets';
 export type { SimConfig } from '../sim/config/config-schema';
 export type { GazeModeName } from '../sim/world/world';

@@ -1,4 +1,5 @@
 import { Quaternion, Vector3, type Object3D } from 'three';
+import type { RealisedAngles } from '../gaze-pose';
 import defaults from '../../../data/defaults.json';
 import humanoid from '../../../data/humanoid.json';
 import { DEFAULT_BLINK_MORPHS, findBlinkMorphs, vrmExpressionBlink, type BlinkMorphNames, type BlinkTarget, type ExpressionManagerLike } from './blink-targets';
@@ -6,19 +7,8 @@ import { DEFAULT_BONE_NAMES, extendBoneNames, findGazeBones, type BoneNameTable,
 
 const DEG = Math.PI / 180;
 
-/** The realised angles a humanoid takes, radians (yaw positive to the left, pitch up), as the library's GazePose and a trace's track. */
-export interface GazeAngles {
-  /** Torso relative to the body (the character's root). */
-  torsoYaw: number;
-  /** Head relative to the torso. */
-  headYaw: number;
-  headPitch: number;
-  /** Eyes relative to the head. */
-  eyeYaw: number;
-  eyePitch: number;
-  /** Lid closure, 0 open to 1 closed. */
-  lid: number;
-}
+/** The realised angles a humanoid takes (the library's GazePose and a trace's track have them). */
+export type GazeAngles = RealisedAngles;
 
 /** Largest angles the rig takes, degrees (inputs beyond them are clamped). Default: the simulation's ranges (data/defaults.json, realisation). */
 export interface GazeLimitsDeg {

@@ -1,7 +1,8 @@
 import { Group, type Camera } from 'three';
 import type { GazeAngles } from '../../lib/three';
 import { Flag, type World } from '../../sim/world/world';
-import { builtInCharacter, placeOnSlot, poseOfSlot, type DrivenCharacter } from './driven-character';
+import { readRealisedAngles } from '../../lib/gaze-pose';
+import { builtInCharacter, placeOnSlot, type DrivenCharacter } from './driven-character';
 
 /** Most humanoids drawn at once (each is a skinned mesh of its own: 7 draw calls). */
 export const MAX_CROWD_HUMANOIDS = 8;
@@ -64,7 +65,7 @@ export class CrowdHumanoids {
 
   private show(c: DrivenCharacter, world: World, s: number, mask: Uint8Array): void {
     placeOnSlot(c, world, s, world.height[s]!);
-    c.rig.apply(poseOfSlot(world, s, this.pose));
+    c.rig.apply(readRealisedAngles(world, s, this.pose));
     c.root.visible = true;
     mask[s] = 1;
   }

@@ -1,5 +1,5 @@
 import { Box3, type Object3D } from 'three';
-import { createProceduralHumanoid, HumanoidGaze, rotationYOf, type GazeAngles, type ProceduralHumanoidOptions } from '../../lib/three';
+import { createProceduralHumanoid, HumanoidGaze, rotationYOf, type ProceduralHumanoidOptions } from '../../lib/three';
 import { Gender } from '../../sim/world/entity-kind';
 import type { World } from '../../sim/world/world';
 import { Palette } from '../palette';
@@ -47,17 +47,6 @@ export function modelHeight(root: Object3D): number {
   root.updateMatrixWorld(true);
   const box = new Box3().setFromObject(root, true);
   return Math.max(1e-3, box.max.y - box.min.y);
-}
-
-/** The realised angles of the person in `slot`, into `out`. */
-export function poseOfSlot(world: World, slot: number, out: GazeAngles): GazeAngles {
-  out.torsoYaw = world.torsoYaw[slot]!;
-  out.headYaw = world.headYaw[slot]!;
-  out.headPitch = world.headPitch[slot]!;
-  out.eyeYaw = world.eyeYaw[slot]!;
-  out.eyePitch = world.eyePitch[slot]!;
-  out.lid = world.lid[slot]!;
-  return out;
 }
 
 /** Stands `c` where the person in `slot` is, facing its body's facing, scaled to `heightM` (sim -> three: (x, h, -y), yaw about +Y). */

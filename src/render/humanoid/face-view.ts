@@ -2,7 +2,8 @@ import { Color, DirectionalLight, HemisphereLight, PerspectiveCamera, Scene, Vec
 import type { GazeAngles } from '../../lib/three';
 import type { World } from '../../sim/world/world';
 import { Palette } from '../palette';
-import { poseOfSlot, type DrivenCharacter } from './driven-character';
+import { readRealisedAngles } from '../../lib/gaze-pose';
+import type { DrivenCharacter } from './driven-character';
 
 /** Distance of the face camera in front of the eyes, metres, and its vertical field of view, degrees. */
 const FACE_DISTANCE_M = 0.55;
@@ -58,7 +59,7 @@ export class FaceView {
     const seated = Math.abs(world.height[slot]! - seatedHeightM) < 0.005;
     const h = seated ? STANDING_M : world.height[slot]!;
     c.root.scale.setScalar(h / c.heightM);
-    c.rig.apply(poseOfSlot(world, slot, this.pose));
+    c.rig.apply(readRealisedAngles(world, slot, this.pose));
     c.tick(dtS);
     // Frame the face: the eyes' height when the model has eyes, else 0.13 m below the top.
     c.root.updateMatrixWorld(true);

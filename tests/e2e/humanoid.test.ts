@@ -12,29 +12,36 @@ afterAll(async () => {
   await b?.close();
 });
 
+/** Lid closure that counts as closed: a blink's peak falls between two 60 Hz steps, so a short one's sampled top can be below 1. */
+const CLOSED = 0.85;
+
 /**
- * Brings the selected subject's lids to `want` and waits for the face view to draw them: open,
- * by single steps until they are (they mostly are); closed, by running until a blink starts
- * (lids above 0 at a frame), then single steps to its full closure (a blink lasts 0.1-0.4 s).
+ * Brings the selected subject's lids to `want` and waits for the face view to draw them: open, by
+ * single steps until they are (they mostly are); closed, by running at half speed until a blink
+ * starts (lids above 0 at a frame), then single steps while the lids close, until CLOSED (a blink
+ * lasts 0.1-0.4 s; one whose peak was passed by then is left for the next).
  */
 async function bringLids(page: Page, want: 'closed' | 'open'): Promise<number> {
-  return page.evaluate(async (want) => {
+  return page.evaluate(async ([want, closed]) => {
     const h = window.__idleGaze!, app = h.app!, w = app.sim.world;
     const lid = () => w.lid[app.selectedSlot()]!;
     const frames = (k: number) => new Promise<void>((ok) => { const n0 = h.view!.humanoids.faceFrames; const f = () => (h.view!.humanoids.faceFrames >= n0 + k ? ok() : requestAnimationFrame(f)); requestAnimationFrame(f); });
     if (want === 'closed') {
-      // Half speed: more frames per blink, so that one frame at least falls inside it.
       app.setTimeScale(0.5);
-      app.setPaused(false);
-      await new Promise<void>((ok) => { const f = () => (lid() > 0 ? ok() : requestAnimationFrame(f)); requestAnimationFrame(f); });
-      app.setPaused(true);
-      for (let i = 0; i < 60 && lid() < 0.95; i++) app.stepOnce();
+      for (let attempt = 0; attempt < 8 && lid() < closed; attempt++) {
+        for (let i = 0; i < 60 && lid() > 0; i++) app.stepOnce();
+        app.setPaused(false);
+        await new Promise<void>((ok) => { const f = () => (lid() > 0 ? ok() : requestAnimationFrame(f)); requestAnimationFrame(f); });
+        app.setPaused(true);
+        let last = -1;
+        while (lid() < closed && lid() > last) { last = lid(); app.stepOnce(); }
+      }
     } else {
       for (let i = 0; i < 60 && lid() > 0; i++) app.stepOnce();
     }
     await frames(2);
     return lid();
-  }, want);
+  }, [want, CLOSED] as const);
 }
 
 /**
@@ -74,7 +81,7 @@ describe('The sandbox\'s rigged humanoid', () => {
     expect(await bringLids(page, 'open')).toBe(0);
     const open = await eyePixels(page);
     const closedLid = await bringLids(page, 'closed');
-    expect(closedLid).toBeGreaterThanOrEqual(0.95);
+    expect(closedLid).toBeGreaterThanOrEqual(CLOSED);
     const closed = await eyePixels(page);
     await page.screenshot({ path: 'test-results/humanoid-face-blink.png', clip: (await page.locator('#face-canvas').boundingBox())! });
     expect(open.eyes).toBe(2);
@@ -108,7 +115,7 @@ describe('The sandbox\'s rigged humanoid', () => {
     // Driven as the subject: in a blink its lids close too (through the VRM's expressions).
     await bringLids(page, 'open');
     const vOpen = await eyePixels(page);
-    await bringLids(page, 'closed');
+    expect(await bringLids(page, 'closed')).toBeGreaterThanOrEqual(CLOSED);
     const vClosed = await eyePixels(page);
     expect(vClosed.white).toBeLessThan(vOpen.white * 0.3);
     // A file that is not glTF is refused, saying why; the character stays.

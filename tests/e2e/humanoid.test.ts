@@ -83,7 +83,6 @@ describe('The sandbox\'s rigged humanoid', () => {
     const closedLid = await bringLids(page, 'closed');
     expect(closedLid).toBeGreaterThanOrEqual(CLOSED);
     const closed = await eyePixels(page);
-    await page.screenshot({ path: 'test-results/humanoid-face-blink.png', clip: (await page.locator('#face-canvas').boundingBox())! });
     expect(open.eyes).toBe(2);
     // Open: the eye whites and irises show; closed: the lids (skin) cover them.
     expect(open.white).toBeGreaterThan(0.05);
@@ -112,12 +111,8 @@ describe('The sandbox\'s rigged humanoid', () => {
     await page.setInputFiles('#character-file', { name: 'my-avatar.vrm', mimeType: 'application/octet-stream', buffer: vrm });
     await page.waitForFunction(() => /my-avatar\.vrm/.test(window.__idleGaze!.view!.humanoids.status.textContent ?? ''));
     expect(await page.evaluate(() => window.__idleGaze!.view!.humanoids.status.textContent)).toBe('Character: my-avatar.vrm (VRM 1.0, 5 gaze bones, VRM expressions blinkLeft, blinkRight)');
-    // Driven as the subject: in a blink its lids close too (through the VRM's expressions).
-    await bringLids(page, 'open');
-    const vOpen = await eyePixels(page);
-    expect(await bringLids(page, 'closed')).toBeGreaterThanOrEqual(CLOSED);
-    const vClosed = await eyePixels(page);
-    expect(vClosed.white).toBeLessThan(vOpen.white * 0.3);
+    // Driven as the subject (its look-at and blink expressions are checked in tests/lib/three/humanoid-gaze.test.ts).
+    expect(await page.evaluate(() => window.__idleGaze!.view!.humanoids.face.character?.rig.drivesLids)).toBe(true);
     // A file that is not glTF is refused, saying why; the character stays.
     await page.setInputFiles('#character-file', { name: 'notes.txt', mimeType: 'text/plain', buffer: Buffer.from('<b>hello</b>') });
     await page.waitForFunction(() => /not loaded/.test(window.__idleGaze!.view!.humanoids.status.textContent ?? ''));

@@ -1,5 +1,7 @@
 import { compared, FIDELITY_TARGETS, shareOk, table1Check, table1DurationOk, table2Check, table2DurationOk } from './fidelity-targets';
 import type { TraceReport } from './trace-report';
+import type { ObservedTables } from '../observe/observed-tables';
+import { observationRefs } from './paper-tables';
 import { poolTable1, poolTable2 } from './pool-results';
 import type { Table1Result } from './table1-report';
 import type { Table2Result } from './table2-report';
@@ -98,6 +100,8 @@ export interface MultiRunReport {
   behaviour: string;
   runs: number;
   seeds: number[];
+  /** The observation sets compared with (those of the first report; see TraceReport.observed). */
+  observed: TraceReport['observed'];
   /** Each run's targets, in the order given. */
   perRun: PerRunCheck[];
   /** The runs pooled as one: times and counts add (Table 1's compared cells: at least table1MinExposureS per run on average). */
@@ -147,7 +151,7 @@ function acrossTable2(reports: readonly TraceReport[], checks: readonly ReturnTy
  * run-to-run spread. Throws an Error naming the first report that does not match the first.
  * Waiting runs get Table 1 and Study 1 across runs, walking runs Table 2.
  */
-export function buildMultiRunReport(reports: readonly TraceReport[], names: readonly string[] = reports.map((_, i) => `trace ${i + 1}`)): MultiRunReport {
+export function buildMultiRunReport(reports: readonly TraceReport[], names: readonly string[] = reports.map((_, i) => `trace ${i + 1}`), observed?: ObservedTables | null): MultiRunReport {
   const first = reports[0];
   if (!first) throw new Error('no traces to report on');
   for (let i = 1; i < reports.length; i++) {
@@ -166,6 +170,7 @@ export function buildMultiRunReport(reports: readonly TraceReport[], names: read
     behaviour: first.behaviour,
     runs: reports.length,
     seeds: reports.map((r) => r.seed),
+    observed: first.observed,
     perRun: reports.map((r, i): PerRunCheck => {
       const c1 = checks1[i] ?? null;
       const c2 = checks2[i] ?? null;
@@ -179,7 +184,7 @@ export function buildMultiRunReport(reports: readonly TraceReport[], names: read
     }),
     pooled: {
       table1: poolTable1(reports.map((r) => r.table1), FIDELITY_TARGETS.table1MinExposureS * reports.length),
-      table2: poolTable2(reports.map((r) => r.table2)),
+      table2: poolTable2(reports.map((r) => r.table2), observationRefs(observed).walking),
     },
     acrossRuns: {
       runs: reports.length,

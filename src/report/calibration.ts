@@ -1,6 +1,7 @@
 import { ZONE_NAMES, type SimConfig } from '../sim/config/config-schema';
 import { cloneJson } from '../sim/config/defaults';
-import { paperTable1, paperTable2, type Table2Row } from './paper-tables';
+import type { ObservedTables } from '../observe/observed-tables';
+import { paperTable1, paperTable2, PAPER_STUDY1, PAPER_STUDY2, type Table2Row } from './paper-tables';
 import type { Table1Result } from './table1-report';
 import type { Table2Result } from './table2-report';
 import { WALK_CATEGORIES, WALK_FALLBACKS, type StreetSources, type WalkCategory, type WalkFallback } from './street-sources';
@@ -41,11 +42,11 @@ function normaliseMax<K extends string>(o: Record<K, number>, keys: readonly K[]
  * average, and watchfulness allowed to cut a gaze only once it has lasted the largest of the
  * paper's minimum durations (Ground, 0.5 s), so that cut gazes stay within every row's min-max.
  */
-export function streetStart(cfg: SimConfig): SimConfig {
+export function streetStart(cfg: SimConfig, observed: ObservedTables = PAPER_STUDY2): SimConfig {
   const c = cloneJson(cfg);
   c.walking.durationDistribution = 'triangular';
   let minS = 0;
-  for (const p of paperTable2()) if (p.minS !== null) minS = Math.max(minS, p.minS);
+  for (const p of paperTable2(observed)) if (p.minS !== null) minS = Math.max(minS, p.minS);
   c.watchfulness.minGazeS = Math.max(c.watchfulness.minGazeS, minS);
   return c;
 }
@@ -59,8 +60,8 @@ export function streetStart(cfg: SimConfig): SimConfig {
  * is cut back if its far side alone would overfill Other Side. Returns desired fractions per
  * category (near + far) and per fallback direction.
  */
-export function desiredStreetTimes(src: StreetSources): { category: Record<WalkCategory, number>; fallback: Record<WalkFallback, number> } {
-  const paper = new Map(paperTable2().map((p) => [p.row, p.share]));
+export function desiredStreetTimes(src: StreetSources, observed: ObservedTables = PAPER_STUDY2): { category: Record<WalkCategory, number>; fallback: Record<WalkFallback, number> } {
+  const paper = new Map(paperTable2(observed).map((p) => [p.row, p.share]));
   const tot = src.totalS > 0 ? src.totalS : 1;
   const farRatio = (c: WalkCategory) => {
     const n = src.near[c], f = src.far[c];
@@ -103,10 +104,10 @@ export function desiredStreetTimes(src: StreetSources): { category: Record<WalkC
  * desired/measured time of that direction (desiredStreetTimes), and the draw averages toward the
  * paper's mean durations. Damped by `rate`; every value stays a probability.
  */
-export function updateStreet(cfg: SimConfig, t2: Table2Result, src: StreetSources, rate = 0.6): SimConfig {
+export function updateStreet(cfg: SimConfig, t2: Table2Result, src: StreetSources, rate = 0.6, observed: ObservedTables = PAPER_STUDY2): SimConfig {
   const c = cloneJson(cfg);
-  const paper = new Map(paperTable2().map((p) => [p.row, p]));
-  const want = desiredStreetTimes(src);
+  const paper = new Map(paperTable2(observed).map((p) => [p.row, p]));
+  const want = desiredStreetTimes(src, observed);
   const tot = src.totalS > 0 ? src.totalS : 1;
   const table = c.walking.table;
   for (const cat of WALK_CATEGORIES) {
@@ -216,13 +217,15 @@ export function busstopStart(cfg: SimConfig): SimConfig {
  * together) is scaled toward the paper's average. Choice probabilities are kept (they set how
  * often a cell's targets are picked, which the paper does not give as a share of time).
  */
-export function updateBusstop(cfg: SimConfig, t1: Table1Result, rate = 0.8, minExposureS = 10): SimConfig {
+export function updateBusstop(cfg: SimConfig, t1: Table1Result, rate = 0.8, minExposureS = 10, observed: ObservedTables = PAPER_STUDY1): SimConfig {
   const c = cloneJson(cfg);
-  const paper = paperTable1();
+  const paper = paperTable1(observed);
   const odds = (p: number) => p / (1 - p);
   for (const cell of t1.cells) {
     const row = c.waiting.table[cell.zone][cell.type];
     const p = paper.find((x) => x.zone === cell.zone && x.type === cell.type)!;
+    // A cell the observations never saw (no time present) gives no target: its inputs stay.
+    if (p.share === null) continue;
     if (p.share <= 0 || p.share >= 1) {
       row.look = p.share <= 0 ? 0 : 1;
     } else if (cell.share !== null && cell.exposureS >= minExposureS) {

@@ -1,4 +1,5 @@
-import { paperTable2, TABLE2_ROWS, type Table2Row } from './paper-tables';
+import type { ObservedTables } from '../observe/observed-tables';
+import { paperTable2, PAPER_STUDY2, TABLE2_ROWS, type Table2Row } from './paper-tables';
 import { summariseTable1, type Table1Cell, type Table1Result } from './table1-report';
 import { totalVariation, type Table2Result, type Table2RowResult } from './table2-report';
 
@@ -6,8 +7,8 @@ import { totalVariation, type Table2Result, type Table2RowResult } from './table
  * Pools Table 2 results of several runs (seeds) as if they were one run: times and gaze counts
  * add, mean durations are weighted by their counts, min/max over all, shares and TVD recomputed.
  */
-export function poolTable2(results: readonly Table2Result[]): Table2Result {
-  const paper = paperTable2();
+export function poolTable2(results: readonly Table2Result[], observed: ObservedTables = PAPER_STUDY2): Table2Result {
+  const paper = paperTable2(observed);
   let total = 0;
   for (const r of results) total += r.totalS;
   const noGaze = !(total > 0);
@@ -60,7 +61,7 @@ export function poolTable1(results: readonly Table1Result[], minExposureS = 30):
     const mean = n > 0 ? sum / n : null;
     return {
       ...c0, exposureS: ex, lookedS: lk, share, gazes, durationsCounted: n, meanDurationS: mean,
-      shareDiff: share === null ? null : share - c0.paperShare,
+      shareDiff: share === null || !(c0.paperExposureS > 0) ? null : share - c0.paperShare,
       meanDurationRelDiff: mean !== null && c0.paperAvgS !== null ? (mean - c0.paperAvgS) / c0.paperAvgS : null,
     };
   });

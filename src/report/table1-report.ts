@@ -1,7 +1,8 @@
 import { ZONE_NAMES, type ZoneName } from '../sim/config/config-schema';
 import type { Trace, TraceGaze } from '../trace/trace-format';
 import { FIDELITY_TARGETS } from './fidelity-targets';
-import { paperTable1 } from './paper-tables';
+import { paperTable1, PAPER_STUDY1 } from './paper-tables';
+import type { ObservedTables } from '../observe/observed-tables';
 import { isCensored } from './table2-mapping';
 
 export interface Table1Cell {
@@ -20,6 +21,7 @@ export interface Table1Cell {
   meanDurationS: number | null;
   paperExposureS: number;
   paperLookedS: number;
+  /** The observed share (0 when the observations saw no target of the cell: paperExposureS 0, shareDiff null). */
   paperShare: number;
   paperAvgS: number | null;
   /** share - paperShare, or null. */
@@ -51,9 +53,9 @@ export function table1KeyOf(g: TraceGaze): string | null {
 /**
  * Table 1 from a trace: per zone and object/person, the waiting subjects' exposure (from the
  * exposure summaries; the last summary of each subject counts), the time they looked at such
- * targets, the share and the mean gaze duration, beside the paper's numbers.
+ * targets, the share and the mean gaze duration, beside the observed ones (the paper's by default).
  */
-export function computeTable1(trace: Trace, minExposureS: number = FIDELITY_TARGETS.table1MinExposureS): Table1Result {
+export function computeTable1(trace: Trace, minExposureS: number = FIDELITY_TARGETS.table1MinExposureS, observed: ObservedTables = PAPER_STUDY1): Table1Result {
   const lastExposure = new Map<number, { time: number; exposureS: Record<string, number> }>();
   for (const x of trace.exposures) {
     const prev = lastExposure.get(x.agent);
@@ -80,7 +82,7 @@ export function computeTable1(trace: Trace, minExposureS: number = FIDELITY_TARG
       durN.set(k, (durN.get(k) ?? 0) + 1);
     }
   }
-  const paper = paperTable1();
+  const paper = paperTable1(observed);
   const cells: Table1Cell[] = [];
   for (const zone of ZONE_NAMES) {
     for (const type of ['object', 'person'] as const) {
@@ -92,8 +94,8 @@ export function computeTable1(trace: Trace, minExposureS: number = FIDELITY_TARG
       const mean = (durN.get(k) ?? 0) > 0 ? durSum.get(k)! / durN.get(k)! : null;
       cells.push({
         zone, type, exposureS: ex, lookedS: lk, share, gazes: n.get(k) ?? 0, durationsCounted: durN.get(k) ?? 0, meanDurationS: mean,
-        paperExposureS: p.exposureS, paperLookedS: p.lookedS, paperShare: p.share, paperAvgS: p.avgDurationS,
-        shareDiff: share === null ? null : share - p.share,
+        paperExposureS: p.exposureS, paperLookedS: p.lookedS, paperShare: p.share ?? 0, paperAvgS: p.avgDurationS,
+        shareDiff: share === null || p.share === null ? null : share - p.share,
         meanDurationRelDiff: mean !== null && p.avgDurationS !== null ? (mean - p.avgDurationS) / p.avgDurationS : null,
       });
     }

@@ -1,6 +1,7 @@
 import { roundTo } from '../sim/math/det-math';
 import type { Trace } from '../trace/trace-format';
-import { paperTable2, TABLE2_ROWS, type Table2Row } from './paper-tables';
+import type { ObservedTables } from '../observe/observed-tables';
+import { paperTable2, PAPER_STUDY2, TABLE2_ROWS, type Table2Row } from './paper-tables';
 import { isCensored, table2RowOf } from './table2-mapping';
 
 export interface Table2RowResult {
@@ -47,10 +48,11 @@ export function totalVariation(a: readonly number[], b: readonly number[]): numb
 /**
  * Table 2 from a trace: the walking subjects' gaze time per paper row (mapping in
  * table2-mapping.ts), shares, the total variation distance to the paper's renormalised shares,
- * and mean/min/max duration per row over gazes with a full duration.
+ * and mean/min/max duration per row over gazes with a full duration, beside the observed ones
+ * (the paper's by default).
  */
-export function computeTable2(trace: Trace): Table2Result {
-  const paper = paperTable2();
+export function computeTable2(trace: Trace, observed: ObservedTables = PAPER_STUDY2): Table2Result {
+  const paper = paperTable2(observed);
   const time = new Map<Table2Row, number>();
   const count = new Map<Table2Row, number>();
   const durs = new Map<Table2Row, number[]>();

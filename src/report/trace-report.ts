@@ -1,5 +1,7 @@
+import type { ObservedTables } from '../observe/observed-tables';
 import type { Trace } from '../trace/trace-format';
 import { FIDELITY_TARGETS } from './fidelity-targets';
+import { isPaperName, observationRefs } from './paper-tables';
 import { computeStudy1, STUDY1_WINDOWS, type Study1Result } from './study1-report';
 import { computeTable1, type Table1Result } from './table1-report';
 import { TABLE2_MAPPING_TEXT } from './table2-mapping';
@@ -15,12 +17,19 @@ export interface TraceReport {
   subjects: number;
   gazes: number;
   mapping: string[];
+  /** The observation sets compared with: Table 1's (waiting) and Table 2's (walking), by name and label. */
+  observed: { waiting: { name: string; label: string }; walking: { name: string; label: string } };
   table2: Table2Result;
   table1: Table1Result;
   study1: Study1Result;
 }
 
-export function buildReport(trace: Trace): TraceReport {
+/**
+ * The report of a trace against the paper's observations, or against `observed` for its situation
+ * (an observed-tables set: `npm run report -- TRACE --observed FILE`); the other table keeps the paper's.
+ */
+export function buildReport(trace: Trace, observed?: ObservedTables | null): TraceReport {
+  const refs = observationRefs(observed);
   return {
     scene: trace.scene,
     situation: trace.situation,
@@ -30,8 +39,9 @@ export function buildReport(trace: Trace): TraceReport {
     subjects: trace.people.filter((p) => p.subject).length,
     gazes: trace.gazes.length,
     mapping: TABLE2_MAPPING_TEXT,
-    table2: computeTable2(trace),
-    table1: computeTable1(trace),
+    observed: { waiting: { name: refs.waiting.name, label: refs.waiting.label }, walking: { name: refs.walking.name, label: refs.walking.label } },
+    table2: computeTable2(trace, refs.walking),
+    table1: computeTable1(trace, undefined, refs.waiting),
     study1: computeStudy1(trace),
   };
 }
@@ -53,37 +63,37 @@ function bar(v: number, max: number, width = 24): string {
 }
 
 /** Table 2's text section (table, distance, notes and the row mapping). */
-export function formatTable2Section(t2: Table2Result, mapping: readonly string[], title = 'Table 2 (street): share of gaze time per target type, camera row left out, rest renormalised'): string[] {
+export function formatTable2Section(t2: Table2Result, mapping: readonly string[], title = 'Table 2 (street): share of gaze time per target type, camera row left out, rest renormalised', ref = 'paper'): string[] {
   const out: string[] = ['', title];
   if (t2.noGaze) out.push('  (no gazes in the trace: the subjects look ahead, counted as Unknown)');
   out.push(
     textTable(
-      ['type', 'sim time s', 'sim %', 'paper %', 'gazes', 'avg s', 'paper avg', 'diff', 'min s', 'max s', 'paper min-max', 'outside'],
+      ['type', 'sim time s', 'sim %', `${ref} %`, 'gazes', 'avg s', `${ref} avg`, 'diff', 'min s', 'max s', `${ref} min-max`, 'outside'],
       t2.rows.map((x) => [
         x.label, x.timeS.toFixed(1), pct(x.share), pct(x.paperShare), String(x.gazes), sec(x.meanDurationS), sec(x.paperAvgS), rel(x.meanDurationRelDiff),
         sec(x.minDurationS), sec(x.maxDurationS), x.paperMinS === null ? '-' : `${x.paperMinS}-${x.paperMaxS}`, x.paperMinS === null ? '' : String(x.outsidePaperRange),
       ]),
     ),
   );
-  out.push(`Total variation distance to the paper: ${t2.tvd.toFixed(4)} (target <= ${FIDELITY_TARGETS.table2Tvd})`);
-  out.push('Durations: gazes cut by the end of the run or the subject leaving are left out of avg/min/max ("outside": full gazes outside the paper\'s min-max).');
+  out.push(`Total variation distance to the ${ref === 'paper' ? 'paper' : 'observations'}: ${t2.tvd.toFixed(4)} (target <= ${FIDELITY_TARGETS.table2Tvd})`);
+  out.push(`Durations: gazes cut by the end of the run or the subject leaving are left out of avg/min/max ("outside": full gazes outside the ${ref === 'paper' ? 'paper\'s' : 'observed'} min-max).`);
   out.push('Mapping of the model onto the paper\'s rows:', ...mapping.map((m) => `  - ${m}`));
   return out;
 }
 
 /** Table 1's text section (table, cells within bounds, note on "present"). */
-export function formatTable1Section(t1: Table1Result, title = 'Table 1 (bus stop): time on target out of time present, per proxemic zone and object/person'): string[] {
+export function formatTable1Section(t1: Table1Result, title = 'Table 1 (bus stop): time on target out of time present, per proxemic zone and object/person', ref = 'paper'): string[] {
   const out: string[] = ['', title];
   out.push(
     textTable(
-      ['zone', 'type', 'looked s', 'present s', 'sim %', 'paper %', 'diff pp', 'gazes', 'avg s', 'paper avg', 'diff'],
+      ['zone', 'type', 'looked s', 'present s', 'sim %', `${ref} %`, 'diff pp', 'gazes', 'avg s', `${ref} avg`, 'diff'],
       t1.cells.map((c) => [
         c.zone, c.type, c.lookedS.toFixed(1), c.exposureS.toFixed(1), pct(c.share), pct(c.paperShare), c.shareDiff === null ? '-' : (c.shareDiff * 100).toFixed(1),
         String(c.gazes), sec(c.meanDurationS), sec(c.paperAvgS), rel(c.meanDurationRelDiff),
       ]),
     ),
   );
-  out.push(`Cells with >= ${t1.minExposureS} s present: ${t1.withinShare} of ${t1.qualifying} within ${FIDELITY_TARGETS.table1ShareDiff * 100} pp of the paper; largest difference ${t1.maxShareDiff === null ? '-' : `${(t1.maxShareDiff * 100).toFixed(1)} pp`}; exposure-weighted mean difference ${t1.weightedShareDiff === null ? '-' : `${(t1.weightedShareDiff * 100).toFixed(1)} pp`}`);
+  out.push(`Cells with >= ${t1.minExposureS} s present: ${t1.withinShare} of ${t1.qualifying} within ${FIDELITY_TARGETS.table1ShareDiff * 100} pp of the ${ref === 'paper' ? 'paper' : 'observations'}; largest difference ${t1.maxShareDiff === null ? '-' : `${(t1.maxShareDiff * 100).toFixed(1)} pp`}; exposure-weighted mean difference ${t1.weightedShareDiff === null ? '-' : `${(t1.weightedShareDiff * 100).toFixed(1)} pp`}`);
   out.push('"present": seconds a target of the cell was the subject\'s single picked target of interest (the gaze that followed: the look, or the aversion after a declined look); see data/README.md, "Report mapping".');
   return out;
 }
@@ -92,8 +102,11 @@ export function formatTable1Section(t1: Table1Result, title = 'Table 1 (bus stop
 export function formatReport(r: TraceReport): string {
   const out: string[] = [];
   out.push(`Trace: scene ${r.scene} (${r.situation}), seed ${r.seed}, behaviour ${r.behaviour}, ${r.durationS.toFixed(1)} s simulated, ${r.subjects} subjects, ${r.gazes} gazes`);
-  if (r.situation === 'walking' || r.table2.totalS > 0) out.push(...formatTable2Section(r.table2, r.mapping));
-  if (r.situation === 'waiting' || r.table1.cells.some((c) => c.lookedS > 0)) out.push(...formatTable1Section(r.table1));
+  const obs = r.observed;
+  const refOf = (o: { name: string }) => (isPaperName(o.name) ? 'paper' : 'obs');
+  for (const o of [obs.walking, obs.waiting]) if (refOf(o) === 'obs') out.push(`Observations compared with: ${o.label} (${o.name}; "obs" columns)`);
+  if (r.situation === 'walking' || r.table2.totalS > 0) out.push(...formatTable2Section(r.table2, r.mapping, undefined, refOf(obs.walking)));
+  if (r.situation === 'waiting' || r.table1.cells.some((c) => c.lookedS > 0)) out.push(...formatTable1Section(r.table1, undefined, refOf(obs.waiting)));
   const s1 = r.study1;
   out.push('', `Study 1 observations: per subject, mean glance duration at targets and distinct targets (run split into ${STUDY1_WINDOWS} windows)`);
   const maxDur = Math.max(0, ...s1.subjects.map((s) => s.meanDurationS ?? 0));

@@ -1,9 +1,9 @@
-import table1Json from '../../data/paper/table1.json';
-import table2Json from '../../data/paper/table2.json';
+import type { ObservedTables } from '../observe/observed-tables';
 import type { GazeEvent, SimEvent, Situation } from '../sim/events/gaze-event';
+import { observationRefs, paperTable1, paperTable2, type ObservationRefs } from '../report/paper-tables';
 import { isCensored, table2RowOf } from '../report/table2-mapping';
 
-/** One row of the live statistics: simulated gaze-time share and mean duration beside the paper's. */
+/** One row of the live statistics: simulated gaze-time share and mean duration beside the observed ones (the paper's by default). */
 export interface StatsRow {
   key: string;
   label: string;
@@ -15,15 +15,6 @@ export interface StatsRow {
   paperMeanS: number | null;
 }
 
-/** The street rows: Table 2 without the camera row (renormalised, MODEL.md). */
-const STREET_ROWS = ['sameGender', 'oppositeGender', 'shops', 'cars', 'ground', 'otherSide', 'unknown'] as const;
-
-interface Table2Row { row: string; label: string; share: number; avgS: number | null }
-interface Table1Cell { zone: string; type: string; share: number; avgDurationS: number | null }
-
-const T2 = (table2Json as { rows: Table2Row[] }).rows;
-const T1 = (table1Json as { cells: Table1Cell[] }).cells;
-const CAMERA = T2.find((r) => r.row === 'camera')?.share ?? 0;
 
 /**
  * The street row of a gaze, with the report's mapping (src/report/table2-mapping.ts): the far
@@ -49,9 +40,20 @@ export class RunningStats {
   private readonly exposureS = new Map<string, number>();
   private total = 0;
   situation: Situation;
+  private refs: ObservationRefs = observationRefs(null);
 
   constructor(situation: Situation) {
     this.situation = situation;
+  }
+
+  /** Compares with `observed` (for its situation; the paper's for the other), or with the paper's again (null). */
+  setObserved(observed: ObservedTables | null): void {
+    this.refs = observationRefs(observed);
+  }
+
+  /** The observation set the rows are compared with now (the current situation's). */
+  get observed(): ObservedTables {
+    return this.refs[this.situation];
   }
 
   reset(situation: Situation): void {
@@ -97,20 +99,20 @@ export class RunningStats {
       return n > 0 ? (this.fullS.get(k) ?? 0) / n : null;
     };
     if (this.situation === 'walking') {
-      return STREET_ROWS.map((key) => {
-        const p = T2.find((r) => r.row === key);
+      return paperTable2(this.refs.walking).map((p) => {
+        const key = p.row;
         return {
           key,
-          label: p?.label ?? key,
+          label: p.label,
           share: this.total > 0 ? (this.timeS.get(key) ?? 0) / this.total : null,
           meanS: mean(key),
           count: this.count.get(key) ?? 0,
-          paperShare: p ? p.share / (1 - CAMERA) : null,
-          paperMeanS: p?.avgS ?? null,
+          paperShare: p.share,
+          paperMeanS: p.avgS,
         };
       });
     }
-    return T1.map((c) => {
+    return paperTable1(this.refs.waiting).map((c) => {
       const key = `${c.zone}.${c.type}`;
       const exp = this.exposureS.get(key) ?? 0;
       return {

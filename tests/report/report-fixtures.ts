@@ -8,12 +8,12 @@ export function cells(changes: Record<string, { exposureS?: number; share?: numb
   return paperTable1().map((p) => {
     const ch = changes[`${p.zone}.${p.type}`] ?? {};
     const exposureS = ch.exposureS ?? 100;
-    const share = ch.share ?? p.share;
+    const share = ch.share ?? p.share ?? 0;
     const mean = ch.meanS ?? p.avgDurationS;
     return {
       zone: p.zone, type: p.type, exposureS, lookedS: share * exposureS, share, gazes: 10, durationsCounted: 10, meanDurationS: mean,
-      paperExposureS: p.exposureS, paperLookedS: p.lookedS, paperShare: p.share, paperAvgS: p.avgDurationS,
-      shareDiff: share - p.share, meanDurationRelDiff: mean !== null && p.avgDurationS !== null ? (mean - p.avgDurationS) / p.avgDurationS : null,
+      paperExposureS: p.exposureS, paperLookedS: p.lookedS, paperShare: p.share ?? 0, paperAvgS: p.avgDurationS,
+      shareDiff: share - (p.share ?? 0), meanDurationRelDiff: mean !== null && p.avgDurationS !== null ? (mean - p.avgDurationS) / p.avgDurationS : null,
     };
   });
 }

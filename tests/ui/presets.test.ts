@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import paperJson from '../../data/paper/table2.json';
-import table1 from '../../data/paper/table1.json';
+import study1 from '../../data/paper/study1.json';
+import study2 from '../../data/paper/study2.json';
 import { defaultConfig, mergeConfig } from '../../src/sim/config/defaults';
 import { validateConfig } from '../../src/sim/config/validate-config';
 import { calibratedPatch, calibratedPatches, presetPatch } from '../../src/ui/presets';
@@ -15,16 +15,16 @@ describe('presets (data/presets/*.json overlaid on the defaults)', () => {
 
   it("the paper preset holds the paper's numbers as printed (Tables 1 and 2)", () => {
     const cfg = mergeConfig(defaultConfig(), presetPatch('paper', 'street'));
-    for (const row of paperJson.rows.filter((r) => ['sameGender', 'oppositeGender', 'shops', 'cars'].includes(r.row))) {
+    for (const row of study2.table2.rows.filter((r) => ['sameGender', 'oppositeGender', 'shops', 'cars'].includes(r.row))) {
       const t = cfg.walking.table[row.row as 'cars'];
-      expect([t.choice, t.minS, t.maxS, t.avgS], row.row).toEqual([row.share, row.minS, row.maxS, row.avgS]);
+      expect([t.choice, t.minS, t.maxS, t.avgS], row.row).toEqual([row.printedShare, row.minDurationS, row.maxDurationS, row.meanDurationS]);
     }
     expect(cfg.walking.fallback.weights.ground).toBe(0.25);
     expect(cfg.walking.fallback.weights.otherSide).toBe(0.16);
-    for (const c of table1.cells) {
+    for (const c of study1.table1.cells) {
       const t = cfg.waiting.table[c.zone as 'social'][c.type as 'person'];
       expect(t.look, `${c.zone}.${c.type}`).toBe(c.share);
-      if (c.avgDurationS !== null) expect(t.avgS).toBe(c.avgDurationS);
+      if (c.meanDurationS !== null) expect(t.avgS).toBe(c.meanDurationS);
     }
     expect(cfg.walking.durationDistribution).toBe('uniform');
   });

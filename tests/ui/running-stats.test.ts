@@ -15,7 +15,8 @@ describe('running statistics for the live chart', () => {
     expect(rows.get('cars')!.count).toBe(2);
     expect(rows.get('shops')!.share).toBe(0);
     expect(rows.get('shops')!.meanS).toBeNull();
-    expect(rows.get('cars')!.paperShare).toBeCloseTo(0.09 / 0.93, 12);
+    // The report's renormalisation: time on target over the rows without the camera (23.25 s of 240.24 s).
+    expect(rows.get('cars')!.paperShare).toBeCloseTo(23.25 / 240.24, 12);
     expect([...rows.keys()]).toEqual(['sameGender', 'oppositeGender', 'shops', 'cars', 'ground', 'otherSide', 'unknown']);
     expect(rows.get('ground')!.paperMeanS).toBe(1.5);
     expect(s.gazes).toBe(3);

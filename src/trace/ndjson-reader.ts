@@ -2,8 +2,8 @@ import { z } from 'zod';
 import { simConfigSchema } from '../sim/config/config-schema';
 import { formatPath } from '../sim/config/validate-config';
 import {
-  TRACE_FORMAT, TRACE_VERSION, traceBlinkSchema, traceExposureSchema, traceGazeSchema, tracePersonSchema, traceTrackSchema,
-  type Trace, type TraceBlink, type TraceExposure, type TraceGaze, type TracePerson, type TraceTrack,
+  TRACE_FORMAT, TRACE_VERSION, traceBlinkSchema, traceExposureSchema, traceGazeSchema, tracePersonSchema, tracePresenceSchema, traceTrackSchema,
+  type Trace, type TraceBlink, type TraceExposure, type TraceGaze, type TracePerson, type TracePresence, type TraceTrack,
 } from './trace-format';
 import { TraceError, validateTrace, type TraceIssue } from './validate-trace';
 
@@ -22,13 +22,14 @@ const headerSchema = z
   })
   .strict();
 
-const countsSchema = z.object({ people: z.number().int().min(0), gazes: z.number().int().min(0), blinks: z.number().int().min(0), exposures: z.number().int().min(0), samples: z.number().int().min(0) }).strict();
+const countsSchema = z.object({ people: z.number().int().min(0), gazes: z.number().int().min(0), blinks: z.number().int().min(0), exposures: z.number().int().min(0), samples: z.number().int().min(0), presence: z.number().int().min(0).optional() }).strict();
 
 const recordSchema = z.discriminatedUnion('kind', [
   z.object({ kind: z.literal('person'), person: tracePersonSchema }).strict(),
   z.object({ kind: z.literal('gaze'), gaze: traceGazeSchema }).strict(),
   z.object({ kind: z.literal('blink'), blink: traceBlinkSchema }).strict(),
   z.object({ kind: z.literal('exposure'), exposure: traceExposureSchema }).strict(),
+  z.object({ kind: z.literal('presence'), presence: tracePresenceSchema }).strict(),
   z.object({ kind: z.literal('track'), track: traceTrackSchema }).strict(),
   z.object({ kind: z.literal('end'), durationS: z.number().min(0), counts: countsSchema }).strict(),
 ]);
@@ -53,6 +54,7 @@ export class NdjsonTraceReader {
   private readonly gazes: TraceGaze[] = [];
   private readonly blinks: TraceBlink[] = [];
   private readonly exposures: TraceExposure[] = [];
+  private readonly presence: TracePresence[] = [];
   private readonly tracks = new Map<number, TraceTrack>();
   private samples = 0;
 
@@ -87,6 +89,7 @@ export class NdjsonTraceReader {
       case 'gaze': this.gazes.push(rec.gaze); break;
       case 'blink': this.blinks.push(rec.blink); break;
       case 'exposure': this.exposures.push(rec.exposure); break;
+      case 'presence': this.presence.push(rec.presence); break;
       case 'track': {
         this.samples += rec.track.t.length;
         const prev = this.tracks.get(rec.track.agent);
@@ -122,8 +125,10 @@ export class NdjsonTraceReader {
     if (this.header === null) fail(this.lineNo, [], 'no header line; expected an NDJSON trace', undefined);
     if (this.end === null) fail(this.lineNo, [], 'no end line: the file is incomplete (cut short?)', undefined);
     const c = this.end.counts;
-    const got = { people: this.people.length, gazes: this.gazes.length, blinks: this.blinks.length, exposures: this.exposures.length, samples: this.samples };
-    for (const k of ['people', 'gazes', 'blinks', 'exposures', 'samples'] as const) {
+    const got = { people: this.people.length, gazes: this.gazes.length, blinks: this.blinks.length, exposures: this.exposures.length, samples: this.samples, presence: this.presence.length };
+    // Files written before presence intervals were kept have no presence count (and no presence lines).
+    for (const k of ['people', 'gazes', 'blinks', 'exposures', 'samples', 'presence'] as const) {
+      if (k === 'presence' && c.presence === undefined && got.presence === 0) continue;
       if (got[k] !== c[k]) fail(this.lineNo, ['counts', k], `the end line announces ${c[k]} ${k} but the file holds ${got[k]}; the file is incomplete or corrupted`, got[k]);
     }
     const h = this.header;
@@ -135,6 +140,7 @@ export class NdjsonTraceReader {
       gazes: [...this.gazes].sort((a, b) => a.id - b.id),
       blinks: this.blinks,
       exposures: this.exposures,
+      ...(c.presence === undefined ? {} : { presence: this.presence }),
       tracks: { sampleHz: h.sampleHz, subjects: uids.map((u) => this.tracks.get(u)!) },
     };
     const v = validateTrace(trace);

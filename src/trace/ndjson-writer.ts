@@ -1,5 +1,5 @@
 import { canonicalJson } from './canonical-json';
-import type { Trace, TraceBlink, TraceExposure, TraceGaze, TracePerson, TraceTrack } from './trace-format';
+import type { Trace, TraceBlink, TraceExposure, TraceGaze, TracePerson, TracePresence, TraceTrack } from './trace-format';
 
 /** Header line of an NDJSON trace: everything of the Trace except its lists and duration. */
 export type NdjsonHeader = Pick<Trace, 'format' | 'version' | 'seed' | 'scene' | 'situation' | 'stepHz' | 'config'> & { sampleHz: number };
@@ -11,17 +11,19 @@ export interface NdjsonCounts {
   blinks: number;
   exposures: number;
   samples: number;
+  /** Absent in files of traces without presence intervals (recorded before they were kept). */
+  presence?: number;
 }
 
 /**
  * Writes a trace as NDJSON (one canonical JSON object per line) to a sink, line by line, so that a
  * large trace never becomes one big string. Lines, each with a `kind`:
  *   header (first: format, version, seed, scene, situation, stepHz, sampleHz, config, encoding),
- *   person, gaze, blink, exposure, track (a chunk of one subject's samples as columns),
+ *   person, gaze, blink, exposure, presence, track (a chunk of one subject's samples as columns),
  *   end (last: durationS and the counts of each record, for completeness).
  * Records may come in any order between header and end (a live recording writes them as they
  * complete); the reader restores the Trace's order (people by uid, gazes by id, tracks by agent
- * with chunks concatenated in file order, blinks and exposures in file order).
+ * with chunks concatenated in file order, blinks, exposures and presence in file order).
  */
 export class NdjsonTraceWriter {
   private wroteHeader = false;
@@ -51,6 +53,9 @@ export class NdjsonTraceWriter {
   exposure(x: TraceExposure): void {
     this.line({ kind: 'exposure', exposure: x });
   }
+  presence(x: TracePresence): void {
+    this.line({ kind: 'presence', presence: x });
+  }
   track(t: TraceTrack): void {
     this.line({ kind: 'track', track: t });
   }
@@ -69,6 +74,7 @@ export function writeTraceNdjson(trace: Trace, sink: (chunk: string) => void, ch
   for (const g of trace.gazes) w.gaze(g);
   for (const b of trace.blinks) w.blink(b);
   for (const x of trace.exposures) w.exposure(x);
+  for (const x of trace.presence ?? []) w.presence(x);
   let samples = 0;
   const n = Math.max(1, chunkSamples);
   for (const tr of trace.tracks.subjects) {
@@ -82,5 +88,5 @@ export function writeTraceNdjson(trace: Trace, sink: (chunk: string) => void, ch
       });
     }
   }
-  w.end(trace.durationS, { people: trace.people.length, gazes: trace.gazes.length, blinks: trace.blinks.length, exposures: trace.exposures.length, samples });
+  w.end(trace.durationS, { people: trace.people.length, gazes: trace.gazes.length, blinks: trace.blinks.length, exposures: trace.exposures.length, samples, ...(trace.presence ? { presence: trace.presence.length } : {}) });
 }

@@ -6,8 +6,8 @@ import { GAZE_MODE_NAMES, type GazeModeName } from '../sim/world/world';
 
 /**
  * The trace of one run, format `idle-gaze-trace` version 1: the seed, the full configuration,
- * the people, every gaze and blink, the exposure summaries and the sampled tracks of the
- * subjects. Times are simulated seconds, distances metres, track angles radians (relative as in
+ * the people, every gaze and blink, the exposure summaries and intervals and the sampled tracks
+ * of the subjects. Times are simulated seconds, distances metres, track angles radians (relative as in
  * the World: torso to body, head to torso, eyes to head), gaze bearings degrees. Numbers are
  * rounded to the fixed decimals of TRACE_DECIMALS so that the same run gives the same bytes.
  * The zod schema below is the source of data/schema/trace.schema.json.
@@ -81,6 +81,19 @@ export const traceExposureSchema = z
   .object({ agent: uid, time: timeS, exposureS: z.record(z.string().min(1).max(64), z.number().min(0).max(1e9)) })
   .strict();
 
+/**
+ * One interval during which a target of decision-table type `type` was present around a subject
+ * (SimEvent `presence`): Table 1's "time present" as intervals, for annotation exports. A
+ * subject's intervals of a type add up to its exposure summary of that type. Absent from traces
+ * recorded before intervals were kept.
+ */
+export const tracePresenceSchema = z
+  .object({ agent: uid, type: z.string().min(1).max(64), start: timeS, end: timeS })
+  .strict()
+  .superRefine((x, ctx) => {
+    if (x.end < x.start) ctx.addIssue({ code: 'custom', path: ['end'], message: `end ${x.end} s is before start ${x.start} s; expected end >= start` });
+  });
+
 /** A subject's profile as the behaviour drew it (null when the behaviour does not expose one). */
 export const traceProfileSchema = z
   .object({
@@ -152,6 +165,7 @@ export const traceSchema = z
     gazes: z.array(traceGazeSchema),
     blinks: z.array(traceBlinkSchema),
     exposures: z.array(traceExposureSchema),
+    presence: z.array(tracePresenceSchema).optional(),
     tracks: z.object({ sampleHz: z.number().min(0).max(1000), subjects: z.array(traceTrackSchema) }).strict(),
   })
   .strict()
@@ -163,6 +177,7 @@ export type TraceProfile = z.infer<typeof traceProfileSchema>;
 export type TraceGaze = z.infer<typeof traceGazeSchema>;
 export type TraceBlink = z.infer<typeof traceBlinkSchema>;
 export type TraceExposure = z.infer<typeof traceExposureSchema>;
+export type TracePresence = z.infer<typeof tracePresenceSchema>;
 export type TraceTrack = z.infer<typeof traceTrackSchema>;
 
 // Compile-time checks: the trace's gaze and blink records are exactly the simulation's events.

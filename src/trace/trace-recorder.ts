@@ -4,8 +4,8 @@ import type { SimConfig } from '../sim/config/config-schema';
 import type { SimEventListener } from '../sim/events/event-bus';
 import { ENTITY_KINDS } from '../sim/world/entity-kind';
 import { Flag, type World } from '../sim/world/world';
-import { TRACE_DECIMALS as D, TRACE_FORMAT, TRACE_VERSION, type Trace, type TraceBlink, type TraceExposure, type TraceGaze, type TracePerson, type TraceProfile, type TraceTrack } from './trace-format';
-import { roundBlink, roundExposure, roundGaze } from './trace-rounding';
+import { TRACE_DECIMALS as D, TRACE_FORMAT, TRACE_VERSION, type Trace, type TraceBlink, type TraceExposure, type TraceGaze, type TracePerson, type TracePresence, type TraceProfile, type TraceTrack } from './trace-format';
+import { roundBlink, roundExposure, roundGaze, roundPresence } from './trace-rounding';
 import { NdjsonTraceWriter } from './ndjson-writer';
 import { profileFromBehaviour } from './trace-profile';
 
@@ -101,6 +101,7 @@ export class TraceRecorder {
   private readonly openGazes = new Map<number, GazeEvent>();
   private readonly blinks: TraceBlink[] = [];
   private readonly exposures: TraceExposure[] = [];
+  private readonly presence: TracePresence[] = [];
   private readonly tracks = new Map<number, TrackColumns>();
   private readonly unsubscribe: () => void;
   private readonly writer: NdjsonTraceWriter | null;
@@ -108,7 +109,9 @@ export class TraceRecorder {
   private readonly sampleHz: number;
   private readonly stepHz: number;
   private lastSampleStep = -1;
-  private counts = { people: 0, gazes: 0, blinks: 0, exposures: 0, samples: 0 };
+  /** Start of the open gaze of each agent whose start this recorder saw. */
+  private readonly openStartOf = new Map<number, number>();
+  private counts = { people: 0, gazes: 0, blinks: 0, exposures: 0, samples: 0, presence: 0 };
   private ended = false;
 
   constructor(private readonly sim: RecordableSim, options: TraceRecorderOptions = {}) {
@@ -165,10 +168,12 @@ export class TraceRecorder {
     switch (e.type) {
       case 'gaze-start':
         this.openGazes.set(e.gaze.id, e.gaze);
+        this.openStartOf.set(e.gaze.agent, e.gaze.start);
         return;
       case 'gaze-end': {
         // Only gazes whose start this recorder saw (a gaze's start event always comes first).
         if (!this.openGazes.delete(e.gaze.id)) return;
+        this.openStartOf.delete(e.gaze.agent);
         const g = roundGaze(e.gaze);
         this.counts.gazes++;
         if (this.writer) this.writer.gaze(g);
@@ -187,6 +192,16 @@ export class TraceRecorder {
         this.counts.exposures++;
         if (this.writer) this.writer.exposure(x);
         else this.exposures.push(x);
+        return;
+      }
+      case 'presence': {
+        // Only the intervals of gazes this recorder saw start (the gazes it keeps); the simulation
+        // emits a gaze's interval just before its end.
+        if (this.openStartOf.get(e.agent) !== e.start) return;
+        const x = roundPresence(e.agent, e.key, e.start, e.end);
+        this.counts.presence++;
+        if (this.writer) this.writer.presence(x);
+        else this.presence.push(x);
         return;
       }
       case 'spawn':
@@ -277,6 +292,7 @@ export class TraceRecorder {
       gazes,
       blinks: this.blinks.map((b) => ({ ...b })),
       exposures: this.exposures.map((x) => ({ ...x, exposureS: { ...x.exposureS } })),
+      presence: this.presence.map((x) => ({ ...x })),
       tracks: { sampleHz: this.sampleHz, subjects },
     };
   }

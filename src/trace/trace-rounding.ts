@@ -1,6 +1,6 @@
 import { roundTo } from '../sim/math/det-math';
 import type { BlinkEvent, GazeEvent } from '../sim/events/gaze-event';
-import { TRACE_DECIMALS as D, type TraceBlink, type TraceExposure, type TraceGaze } from './trace-format';
+import { TRACE_DECIMALS as D, type TraceBlink, type TraceExposure, type TraceGaze, type TracePresence } from './trace-format';
 
 /** Rounds a nullable number, keeping null. */
 function rn(v: number | null, decimals: number): number | null {
@@ -44,4 +44,9 @@ export function roundExposure(agent: number, time: number, exposureS: Record<str
   const out: Record<string, number> = {};
   for (const k of Object.keys(exposureS).sort()) out[k] = roundTo(exposureS[k]!, D.time);
   return { agent, time: roundTo(time, D.time), exposureS: out };
+}
+
+/** A trace copy of a presence interval, times rounded. */
+export function roundPresence(agent: number, type: string, start: number, end: number): TracePresence {
+  return { agent, type, start: roundTo(start, D.time), end: roundTo(end, D.time) };
 }

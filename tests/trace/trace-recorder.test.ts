@@ -57,6 +57,9 @@ function script(sim: FakeSim, rec: TraceRecorder): void {
     if (sim.stepIndex === 30) {
       const g = gazeEvent(0, 0.2, 0.5);
       g.endCause = 'elapsed';
+      sim.events.emit({ type: 'presence', agent: 1, key: 'sameGender', start: 0.2, end: 0.5000004 });
+      // A presence interval of a gaze the recorder never saw start is left out.
+      sim.events.emit({ type: 'presence', agent: 1, key: 'cars', start: 0.1, end: 0.5 });
       sim.events.emit({ type: 'gaze-end', gaze: g });
       sim.events.emit({ type: 'blink', blink: { agent: 1, start: 0.46, end: 0.61, cause: 'gaze-shift' } });
       sim.events.emit({ type: 'gaze-start', gaze: gazeEvent(1, 0.5, 3) });
@@ -91,6 +94,7 @@ describe('TraceRecorder', () => {
     expect(t.gazes[0]!.targetPoint).toEqual([1.235, 2.346, 1.62]);
     expect(t.blinks).toEqual([{ agent: 1, start: 0.46, end: 0.61, cause: 'gaze-shift' }]);
     expect(t.exposures).toEqual([{ agent: 1, time: 2, exposureS: { cars: 0.5, shops: 1.3333 } }]);
+    expect(t.presence).toEqual([{ agent: 1, type: 'sameGender', start: 0.2, end: 0.5 }]);
     // 10 Hz over 2 s: the initial sample plus 20.
     const tr = t.tracks.subjects[0]!;
     expect(t.tracks.subjects).toHaveLength(1);
@@ -140,12 +144,16 @@ describe('TraceRecorder', () => {
     for (let i = 0; i < 30; i++) sim.step();
     const old = gazeEvent(7, 0.5, 1.0);
     old.endCause = 'elapsed';
+    sim.events.emit({ type: 'presence', agent: 1, key: 'shops', start: 0.5, end: 1.0 });
     sim.events.emit({ type: 'gaze-end', gaze: old });
     sim.events.emit({ type: 'gaze-start', gaze: gazeEvent(8, sim.time, sim.time + 1) });
     const fresh = gazeEvent(8, 1.0, 1.5);
     fresh.endCause = 'elapsed';
+    sim.events.emit({ type: 'presence', agent: 1, key: 'cars', start: 1.0, end: 1.5 });
     sim.events.emit({ type: 'gaze-end', gaze: fresh });
     expect(rec.toTrace().gazes.map((g) => g.id)).toEqual([8]);
+    // Presence intervals likewise: only those of gazes it saw start.
+    expect(rec.toTrace().presence!.map((x) => x.type)).toEqual(['cars']);
   });
 
   it('the same script gives the same bytes', () => {

@@ -826,9 +826,13 @@ export class IdleGazeSystem implements SimSystem {
     g.endCause = cause;
     if (g.targetId !== null) this.memory.remember(s, g.targetId, endS + this.memorySpanS * this.profiles[this.profile[s]!]!.memoryScale);
     const t = this.expType[s]!;
-    if (t !== NO_TYPE && this.sUid[s] !== 0) this.exposure[s * MAX_TYPES + t]! += endS - g.start;
+    const subject = this.role[s] === Role.subject && ctx.events.size > 0;
+    if (t !== NO_TYPE && this.sUid[s] !== 0) {
+      this.exposure[s * MAX_TYPES + t]! += endS - g.start;
+      if (subject) ctx.events.emit({ type: 'presence', agent: this.sUid[s]!, key: this.table.names[t]!, start: g.start, end: endS });
+    }
     this.expType[s] = NO_TYPE;
-    if (this.role[s] === Role.subject && ctx.events.size > 0) ctx.events.emit({ type: 'gaze-end', gaze: copyGaze(g) });
+    if (subject) ctx.events.emit({ type: 'gaze-end', gaze: copyGaze(g) });
   }
 
   private emitExposure(ctx: SimContext, s: number): void {

@@ -80,4 +80,11 @@ export type SimEvent =
    * which entities of each decision-table type were present (perceived) around it, keyed like
    * GazeEvent.targetType (for example `social.person`), for the report's Table 1.
    */
-  | { type: 'exposure'; agent: number; time: number; exposureS: Record<string, number> };
+  | { type: 'exposure'; agent: number; time: number; exposureS: Record<string, number> }
+  /**
+   * One interval, simulated seconds, during which a target of decision-table type `key` was
+   * present around a subject in the sense of its exposure (above): emitted when the interval
+   * closes, so that a subject's exposure summary is the sum of its intervals. Annotation exports
+   * (ELAN's potential-target tiers) need the intervals, not only their sums.
+   */
+  | { type: 'presence'; agent: number; key: string; start: number; end: number };

@@ -63,12 +63,12 @@ function bar(v: number, max: number, width = 24): string {
 }
 
 /** Table 2's text section (table, distance, notes and the row mapping). */
-export function formatTable2Section(t2: Table2Result, mapping: readonly string[], title = 'Table 2 (street): share of gaze time per target type, camera row left out, rest renormalised', ref = 'paper'): string[] {
+export function formatTable2Section(t2: Table2Result, mapping: readonly string[], title = 'Table 2 (street): share of gaze time per target type, camera row left out, rest renormalised', ref = 'paper', who = 'sim'): string[] {
   const out: string[] = ['', title];
   if (t2.noGaze) out.push('  (no gazes in the trace: the subjects look ahead, counted as Unknown)');
   out.push(
     textTable(
-      ['type', 'sim time s', 'sim %', `${ref} %`, 'gazes', 'avg s', `${ref} avg`, 'diff', 'min s', 'max s', `${ref} min-max`, 'outside'],
+      ['type', `${who} time s`, `${who} %`, `${ref} %`, 'gazes', 'avg s', `${ref} avg`, 'diff', 'min s', 'max s', `${ref} min-max`, 'outside'],
       t2.rows.map((x) => [
         x.label, x.timeS.toFixed(1), pct(x.share), pct(x.paperShare), String(x.gazes), sec(x.meanDurationS), sec(x.paperAvgS), rel(x.meanDurationRelDiff),
         sec(x.minDurationS), sec(x.maxDurationS), x.paperMinS === null ? '-' : `${x.paperMinS}-${x.paperMaxS}`, x.paperMinS === null ? '' : String(x.outsidePaperRange),
@@ -76,17 +76,17 @@ export function formatTable2Section(t2: Table2Result, mapping: readonly string[]
     ),
   );
   out.push(`Total variation distance to the ${ref === 'paper' ? 'paper' : 'observations'}: ${t2.tvd.toFixed(4)} (target <= ${FIDELITY_TARGETS.table2Tvd})`);
-  out.push(`Durations: gazes cut by the end of the run or the subject leaving are left out of avg/min/max ("outside": full gazes outside the ${ref === 'paper' ? 'paper\'s' : 'observed'} min-max).`);
-  out.push('Mapping of the model onto the paper\'s rows:', ...mapping.map((m) => `  - ${m}`));
+  out.push(`Durations: gazes cut by the end of the ${who === 'sim' ? 'run or the subject leaving' : 'observation'} are left out of avg/min/max ("outside": full gazes outside the ${ref === 'paper' ? 'paper\'s' : 'observed'} min-max).`);
+  if (mapping.length > 0) out.push('Mapping of the model onto the paper\'s rows:', ...mapping.map((m) => `  - ${m}`));
   return out;
 }
 
 /** Table 1's text section (table, cells within bounds, note on "present"). */
-export function formatTable1Section(t1: Table1Result, title = 'Table 1 (bus stop): time on target out of time present, per proxemic zone and object/person', ref = 'paper'): string[] {
+export function formatTable1Section(t1: Table1Result, title = 'Table 1 (bus stop): time on target out of time present, per proxemic zone and object/person', ref = 'paper', who = 'sim'): string[] {
   const out: string[] = ['', title];
   out.push(
     textTable(
-      ['zone', 'type', 'looked s', 'present s', 'sim %', `${ref} %`, 'diff pp', 'gazes', 'avg s', `${ref} avg`, 'diff'],
+      ['zone', 'type', 'looked s', 'present s', `${who} %`, `${ref} %`, 'diff pp', 'gazes', 'avg s', `${ref} avg`, 'diff'],
       t1.cells.map((c) => [
         c.zone, c.type, c.lookedS.toFixed(1), c.exposureS.toFixed(1), pct(c.share), pct(c.paperShare), c.shareDiff === null ? '-' : (c.shareDiff * 100).toFixed(1),
         String(c.gazes), sec(c.meanDurationS), sec(c.paperAvgS), rel(c.meanDurationRelDiff),
@@ -94,7 +94,7 @@ export function formatTable1Section(t1: Table1Result, title = 'Table 1 (bus stop
     ),
   );
   out.push(`Cells with >= ${t1.minExposureS} s present: ${t1.withinShare} of ${t1.qualifying} within ${FIDELITY_TARGETS.table1ShareDiff * 100} pp of the ${ref === 'paper' ? 'paper' : 'observations'}; largest difference ${t1.maxShareDiff === null ? '-' : `${(t1.maxShareDiff * 100).toFixed(1)} pp`}; exposure-weighted mean difference ${t1.weightedShareDiff === null ? '-' : `${(t1.weightedShareDiff * 100).toFixed(1)} pp`}`);
-  out.push('"present": seconds a target of the cell was the subject\'s single picked target of interest (the gaze that followed: the look, or the aversion after a declined look); see data/README.md, "Report mapping".');
+  if (who === 'sim') out.push('"present": seconds a target of the cell was the subject\'s single picked target of interest (the gaze that followed: the look, or the aversion after a declined look); see data/README.md, "Report mapping".');
   return out;
 }
 

@@ -234,6 +234,11 @@ export const sceneSchema = z
     description: z.string().optional(),
     /** y of the far sidewalk, metres: where the "other side of the street" fallback gaze points. */
     farSideY: finite,
+    camera: z
+      .object({ x: finite, y: finite, heightM: nonNegM, note: z.string().max(500).optional() })
+      .strict()
+      .optional()
+      .describe('Where the observing camera stands (metres, ground position and lens height): annotation exports code torso facing relative to the line to it'),
     layout: z
       .object({
         ground: rectSchema,

@@ -144,6 +144,16 @@ function spreadOverTiers(spans: Span[]): Span[][] {
   return tiers;
 }
 
+/**
+ * The identity of a gaze's target for the gaze-target-id tier: the entity (`person-17`), the
+ * fallback direction the model chose (`ground`, `left`, ...: ahead, left and right are all Table
+ * 2's Unknown, but a change between them is a gaze shift), or for a random gaze its own direction.
+ */
+function targetIdOf(g: TraceGaze): string {
+  if (g.direction === 'entity' && g.targetId !== null) return `${g.targetKind ?? 'entity'}-${g.targetId}`;
+  return g.direction === 'random' ? `random-${g.id}` : g.direction;
+}
+
 /** The gaze-target value of a gaze (null: no annotation, a `none` gaze). */
 function gazeValue(g: TraceGaze, situation: Situation, track: TraceTrack | undefined, bins: ExportBins): string | null {
   if (g.direction === 'none') return null;
@@ -252,7 +262,7 @@ export function traceToEaf(trace: Trace, options: TraceToEafOptions = {}): EafEx
         dropped++;
         continue;
       }
-      spans.push({ start, end, value, child: g.direction === 'entity' && g.targetId !== null ? `${g.targetKind ?? 'entity'}-${g.targetId}` : value });
+      spans.push({ start, end, value, child: targetIdOf(g) });
     }
     const gazeTier = addTier(TIER_TYPE.gazeTarget, participant, spans);
     pendingTiers.push({

@@ -17,6 +17,9 @@ describe('parseXml: what it reads', () => {
     expect(attr(doc.root, 'v')).toBe('a b c');
     expect(textContent(doc.root)).toBe('x\n y');
   });
+  it('reads names beyond ASCII (XML 1.0 names)', () => {
+    expect(parseXml('<café naïve="1"><日本/></café>').root.name).toBe('café');
+  });
   it('keeps names with prefixes as written', () => {
     const doc = parseXml('<ANNOTATION_DOCUMENT xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="x.xsd"/>');
     expect(attr(doc.root, 'xsi:noNamespaceSchemaLocation')).toBe('x.xsd');

@@ -52,7 +52,7 @@ function main(argv: string[]): number {
       const type = MEDIA_TYPES[extname(media).toLowerCase()];
       if (!type) throw new UsageError(`--media ${media}: unknown media type "${extname(media)}"; expected one of ${Object.keys(MEDIA_TYPES).join(' ')}`);
       const abs = resolve(media);
-      mediaSpec = { url: pathToFileURL(abs).href, mimeType: type, relativeUrl: `./${relative(dirname(resolve(o.out as string)), abs).split('\\').join('/')}`, timeOriginMs: (o['media-offset-ms'] as number | undefined) ?? null };
+      mediaSpec = { url: pathToFileURL(abs).href, mimeType: type, relativeUrl: `./${relative(dirname(resolve(o.out as string)), abs).split(/[\\/]/).map(encodeURIComponent).join('/')}`, timeOriginMs: (o['media-offset-ms'] as number | undefined) ?? null };
     }
     const file = positionals[0]!;
     let trace;

@@ -88,7 +88,7 @@ export function formatTable1Section(t1: Table1Result, title = 'Table 1 (bus stop
     textTable(
       ['zone', 'type', 'looked s', 'present s', `${who} %`, `${ref} %`, 'diff pp', 'gazes', 'avg s', `${ref} avg`, 'diff'],
       t1.cells.map((c) => [
-        c.zone, c.type, c.lookedS.toFixed(1), c.exposureS.toFixed(1), pct(c.share), pct(c.paperShare), c.shareDiff === null ? '-' : (c.shareDiff * 100).toFixed(1),
+        c.zone, c.type, c.lookedS.toFixed(1), c.exposureS.toFixed(1), pct(c.share), pct(c.paperExposureS > 0 || c.paperShare > 0 ? c.paperShare : null), c.shareDiff === null ? '-' : (c.shareDiff * 100).toFixed(1),
         String(c.gazes), sec(c.meanDurationS), sec(c.paperAvgS), rel(c.meanDurationRelDiff),
       ]),
     ),

@@ -1,3 +1,5 @@
+import type { ObservedTables } from '../observe/observed-tables';
+import { observationRefs } from '../report/paper-tables';
 import type { SimConfig } from '../sim/config/config-schema';
 import { getScene } from '../sim/scene/scene-registry';
 import { Simulation } from '../sim/simulation';
@@ -18,9 +20,10 @@ export interface RunMeasure {
 
 /**
  * Runs one configuration headless for `seconds` (tracks off: only events are needed) and
- * measures the tables from its trace, exactly as `npm run report` would. `onProgress` gets 0..1.
+ * measures the tables from its trace, exactly as `npm run report` would, against the paper's
+ * observations or `observed` for its situation. `onProgress` gets 0..1.
  */
-export function measureRun(cfg: SimConfig, seconds: number, onProgress?: (f: number) => void): RunMeasure {
+export function measureRun(cfg: SimConfig, seconds: number, onProgress?: (f: number) => void, observed?: ObservedTables | null): RunMeasure {
   const c: SimConfig = { ...cfg, trace: { ...cfg.trace, tracks: false } };
   const sim = new Simulation(c, getScene(c.scene));
   const rec = new TraceRecorder(sim);
@@ -33,5 +36,6 @@ export function measureRun(cfg: SimConfig, seconds: number, onProgress?: (f: num
   sim.finish();
   const trace = rec.toTrace();
   rec.dispose();
-  return { seed: c.seed, table2: computeTable2(trace), table1: computeTable1(trace), study1Holds: computeStudy1(trace).holds, sources: computeStreetSources(trace) };
+  const refs = observationRefs(observed);
+  return { seed: c.seed, table2: computeTable2(trace, refs.walking), table1: computeTable1(trace, undefined, refs.waiting), study1Holds: computeStudy1(trace).holds, sources: computeStreetSources(trace) };
 }

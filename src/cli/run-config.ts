@@ -1,4 +1,6 @@
-import { readFileSync, statSync } from 'node:fs';
+import { existsSync, readdirSync, readFileSync, statSync } from 'node:fs';
+import { dirname, join } from 'node:path';
+import { fileURLToPath } from 'node:url';
 import { formatBytes, MAX_CONFIG_BYTES } from '../io/file-limits';
 import type { SimConfig } from '../sim/config/config-schema';
 import { defaultConfig, mergeConfig } from '../sim/config/defaults';
@@ -13,6 +15,8 @@ import randomPreset from '../../data/presets/random.json';
 /** Named starting points of a run: the calibrated defaults (default), the plain defaults, the paper's numbers, the two baselines. */
 export const PRESETS = ['calibrated', 'defaults', 'paper', 'none', 'random'] as const;
 export type PresetName = (typeof PRESETS)[number];
+/** Names a preset written by `calibrate --observed` may not take. */
+export const BUILT_IN_PRESETS: readonly string[] = PRESETS;
 
 function withoutComments(v: unknown): unknown {
   if (v === null || typeof v !== 'object' || Array.isArray(v)) return v;
@@ -21,9 +25,41 @@ function withoutComments(v: unknown): unknown {
   return out;
 }
 
-/** The partial configuration of a preset. */
-export function presetPatch(name: PresetName): unknown {
-  switch (name) {
+const PRESET_DIR = join(dirname(fileURLToPath(import.meta.url)), '..', '..', 'data', 'presets');
+
+/**
+ * The presets `npm run calibrate --observed FILE` wrote (data/presets/<name>.json with a `config`
+ * and the observations they were fitted to), by name, in name order.
+ */
+export function observedPresetNames(dir = PRESET_DIR): string[] {
+  if (!existsSync(dir)) return [];
+  return readdirSync(dir)
+    .filter((f) => f.endsWith('.json'))
+    .map((f) => f.slice(0, -5))
+    .filter((n) => !BUILT_IN_PRESETS.includes(n))
+    .filter((n) => {
+      try {
+        const j = JSON.parse(readFileSync(join(dir, `${n}.json`), 'utf8')) as Record<string, unknown>;
+        return j.observed !== undefined && j.config !== null && typeof j.config === 'object';
+      } catch {
+        return false;
+      }
+    })
+    .sort();
+}
+
+/** Every preset a run can start from: the built-in ones, then those calibrated to other observations. */
+export function presetNames(): string[] {
+  return [...PRESETS, ...observedPresetNames()];
+}
+
+/** The partial configuration of a preset (a built-in one, or one calibrated to other observations: over the calibrated defaults). */
+export function presetPatch(name: string): unknown {
+  if (!(PRESETS as readonly string[]).includes(name)) {
+    const file = JSON.parse(readFileSync(join(PRESET_DIR, `${name}.json`), 'utf8')) as { config: unknown };
+    return mergeConfig(calibratedPreset(), withoutComments(file.config));
+  }
+  switch (name as PresetName) {
     case 'calibrated': return calibratedPreset();
     case 'defaults': return {};
     case 'paper': return withoutComments(paperPreset);
@@ -59,7 +95,7 @@ export function readConfigFile(path: string): unknown {
 
 export interface RunConfigInput {
   scene: string;
-  preset?: PresetName;
+  preset?: string;
   configFile?: string;
   seed?: number;
   subjects?: number;

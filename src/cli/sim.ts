@@ -13,7 +13,7 @@ import { writeTraceJsonChunks } from '../trace/trace-io';
 import { AtomicFile } from './atomic-file';
 import { parseArgs, UsageError, usageText, type OptionSpec } from './cli-args';
 import { ProgressBar } from './progress-bar';
-import { buildRunConfig, PRESETS, type PresetName } from './run-config';
+import { buildRunConfig, presetNames } from './run-config';
 
 const SPEC: Record<string, OptionSpec> = {
   scenario: { type: 'string', choices: sceneNames(), describe: 'scene to run' },
@@ -21,7 +21,7 @@ const SPEC: Record<string, OptionSpec> = {
   seed: { type: 'number', integer: true, min: 0, max: 4294967295, describe: 'seed, a whole number 0..4294967295 (default: the configuration\'s)' },
   subjects: { type: 'number', integer: true, min: 0, max: 200000, describe: 'number of subjects (default: the scene\'s)' },
   config: { type: 'string', describe: 'configuration JSON file (full or partial, overlaid on the preset)' },
-  preset: { type: 'string', choices: PRESETS, describe: 'starting configuration (default calibrated)' },
+  preset: { type: 'string', choices: presetNames(), describe: 'starting configuration (default calibrated; also the presets calibrate --observed wrote)' },
   format: { type: 'string', choices: ['json', 'ndjson'], describe: 'trace encoding (default json; ndjson streams, for long runs)' },
   progress: { type: 'boolean', describe: 'show the progress bar even when stderr is not a terminal' },
   threads: { type: 'number', integer: true, min: 1, max: 2, describe: 'threads: 2 (default) perceives and realises part of each step on a second core, 1 runs on one; the trace is the same' },
@@ -43,7 +43,7 @@ function main(argv: string[]): number {
     const scene = getScene(o.scenario as string);
     const cfg = buildRunConfig({
       scene: scene.name,
-      preset: o.preset as PresetName | undefined,
+      preset: o.preset as string | undefined,
       configFile: o.config as string | undefined,
       seed: o.seed as number | undefined,
       subjects: o.subjects as number | undefined,

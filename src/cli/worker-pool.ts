@@ -1,4 +1,5 @@
 import { Worker } from 'node:worker_threads';
+import type { ObservedTables } from '../observe/observed-tables';
 import type { SimConfig } from '../sim/config/config-schema';
 import type { RunMeasure } from './measure-run';
 
@@ -15,8 +16,8 @@ export class MeasurePool {
     for (let i = 0; i < size; i++) this.workers.push(new Worker(boot, { eval: true }));
   }
 
-  /** Runs every job (config, seconds), at most one per worker at a time; results in job order. */
-  run(jobs: { config: SimConfig; seconds: number }[], progress?: (job: number, fraction: number) => void): Promise<RunMeasure[]> {
+  /** Runs every job (config, seconds, the observations to compare with), at most one per worker at a time; results in job order. */
+  run(jobs: { config: SimConfig; seconds: number; observed?: ObservedTables | null }[], progress?: (job: number, fraction: number) => void): Promise<RunMeasure[]> {
     return new Promise((resolve, reject) => {
       const results: RunMeasure[] = new Array(jobs.length);
       let next = 0;
@@ -45,7 +46,7 @@ export class MeasurePool {
         const onErr = (e: Error) => reject(e);
         w.on('message', onMsg);
         w.on('error', onErr);
-        w.postMessage({ id, config: jobs[id]!.config, seconds: jobs[id]!.seconds });
+        w.postMessage({ id, config: jobs[id]!.config, seconds: jobs[id]!.seconds, observed: jobs[id]!.observed ?? null });
       };
       for (const w of this.workers) feed(w);
     });

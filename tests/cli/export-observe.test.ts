@@ -32,7 +32,7 @@ describe('npm run export', () => {
     const rep = buildReport(syntheticTrace());
     // The report's keys, the same figures (this small trace has only whole-millisecond times).
     expect(Object.keys(obs.table2.shares)).toEqual(Object.keys(rep.table2.shares));
-    for (const k of Object.keys(rep.table2.shares)) expect(obs.table2.shares[k]).toBeCloseTo(rep.table2.shares[k], 9);
+    for (const [k, v] of Object.entries(rep.table2.shares)) expect(obs.table2.shares[k]).toBeCloseTo(v, 9);
   });
 
   it('--format csv writes the existing gaze export (bml likewise, through the same path)', () => {

@@ -105,8 +105,11 @@ export function formatReport(r: TraceReport): string {
   const obs = r.observed;
   const refOf = (o: { name: string }) => (isPaperName(o.name) ? 'paper' : 'obs');
   for (const o of [obs.walking, obs.waiting]) if (refOf(o) === 'obs') out.push(`Observations compared with: ${o.label} (${o.name}; "obs" columns)`);
-  if (r.situation === 'walking' || r.table2.totalS > 0) out.push(...formatTable2Section(r.table2, r.mapping, undefined, refOf(obs.walking)));
-  if (r.situation === 'waiting' || r.table1.cells.some((c) => c.lookedS > 0)) out.push(...formatTable1Section(r.table1, undefined, refOf(obs.waiting)));
+  // The built-in scenes keep their titles; another scene is named in them.
+  const t2Title = r.scene === 'street' ? undefined : `Table 2 (${r.scene}): share of gaze time per target type, camera row left out, rest renormalised`;
+  const t1Title = r.scene === 'busstop' ? undefined : `Table 1 (${r.scene}): time on target out of time present, per proxemic zone and object/person`;
+  if (r.situation === 'walking' || r.table2.totalS > 0) out.push(...formatTable2Section(r.table2, r.mapping, t2Title, refOf(obs.walking)));
+  if (r.situation === 'waiting' || r.table1.cells.some((c) => c.lookedS > 0)) out.push(...formatTable1Section(r.table1, t1Title, refOf(obs.waiting)));
   const s1 = r.study1;
   out.push('', `Study 1 observations: per subject, mean glance duration at targets and distinct targets (run split into ${STUDY1_WINDOWS} windows)`);
   const maxDur = Math.max(0, ...s1.subjects.map((s) => s.meanDurationS ?? 0));

@@ -26,7 +26,7 @@ describe('npm run sim: bad arguments', () => {
   rejects('a non-number', ['--scenario', 'street', '--seconds', 'ten'], /--seconds "ten" is not a number/);
   rejects('a fractional seed', [...base, '--seed', '1.5'], /--seed 1.5 is not a whole number/);
   rejects('a negative duration', ['--scenario', 'street', '--seconds', '-3'], /--seconds -3 is below/);
-  rejects('an unknown scenario', ['--scenario', 'mars', '--seconds', '1'], /--scenario "mars" is not known; expected one of busstop, street/);
+  rejects('an unknown scenario', ['--scenario', 'mars', '--seconds', '1'], /--scenario "mars" is not known; expected one of busstop, street, metro/);
   rejects('a missing scenario', ['--seconds', '1'], /missing --scenario/);
 
   const malformed = join(dir, 'malformed.json');

@@ -168,7 +168,7 @@ describe('bad configuration files are refused with a message and the running sta
     const issues = refused(s.importText(text));
     const i = issueAt(issues, 'scene', '"moon"');
     for (const name of SCENES) expect(i.message).toContain(name);
-    expect(() => getScene('moon')).toThrow(/Unknown scene "moon"; expected one of: busstop, street/);
+    expect(() => getScene('moon')).toThrow(/Unknown scene "moon"; expected one of: busstop, street, metro/);
     s.expectUntouched(before);
   });
 
@@ -393,7 +393,7 @@ describe('a URL whose configuration was tampered with is refused, the defaults k
 
 describe('bad scenes are refused by the scene loader with a message naming the field', () => {
   it('unknown scene name', () => {
-    expect(() => getScene('moon')).toThrow('Unknown scene "moon"; expected one of: busstop, street');
+    expect(() => getScene('moon')).toThrow('Unknown scene "moon"; expected one of: busstop, street, metro');
   });
 
   it('a scene file with a negative size, a wrong type and a missing field', () => {

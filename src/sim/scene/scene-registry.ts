@@ -1,15 +1,17 @@
 import busstopJson from '../../../data/scenes/busstop.json';
+import metroJson from '../../../data/scenes/metro.json';
 import streetJson from '../../../data/scenes/street.json';
 import { loadScene } from './scene-loader';
 import type { SceneDefinition } from './scene-schema';
 
 /**
- * The built-in scenes, imported statically from data/scenes/*.json (works in node through tsx
- * and vitest, and in the browser through vite). Each is validated once at import time; callers get
- * a fresh copy so that no one can change the registry's scenes. Reading scene files from disk is
- * for src/cli (node fs does not belong in src/sim): parse the file, then call `loadScene`.
+ * The scenes, one per file of data/scenes (docs/scenes.md says how to make one): imported
+ * statically (works in node through tsx and vitest, and in the browser through vite), so a new
+ * file takes one line here; tests/sim/scene/scene-registry.test.ts fails for a file not listed.
+ * Each is validated once at import time; callers get a fresh copy so that no one can change the
+ * registry's scenes. The order is that of the app's scene list (keys 1, 2, 3, ...).
  */
-const BUILT_IN: readonly SceneDefinition[] = [loadScene(busstopJson), loadScene(streetJson)];
+const BUILT_IN: readonly SceneDefinition[] = [loadScene(busstopJson), loadScene(streetJson), loadScene(metroJson)];
 
 /** Names of the built-in scenes, in a fixed order. */
 export function sceneNames(): string[] {

@@ -1,9 +1,18 @@
+import { readdirSync } from 'node:fs';
+import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { getScene, sceneNames } from '../../../src/sim/scene/scene-registry';
 
 describe('scene registry', () => {
-  it('knows the two built-in scenes with the study sizes', () => {
-    expect(sceneNames()).toEqual(['busstop', 'street']);
+  it('knows every scene file of data/scenes (a new file needs its line in scene-registry.ts)', () => {
+    const files = readdirSync(join(__dirname, '..', '..', '..', 'data', 'scenes')).filter((f) => f.endsWith('.json')).map((f) => f.slice(0, -5));
+    expect([...sceneNames()].sort()).toEqual(files.sort());
+    for (const n of sceneNames()) expect(getScene(n).name).toBe(n);
+  });
+
+  it('knows the paper\'s two scenes with the study sizes, and the example metro platform', () => {
+    expect(sceneNames()).toEqual(['busstop', 'street', 'metro']);
+    expect(getScene('metro').situation).toBe('waiting');
     expect(getScene('busstop').defaultSubjects).toBe(9);
     expect(getScene('busstop').situation).toBe('waiting');
     expect(getScene('street').defaultSubjects).toBe(16);
@@ -34,6 +43,6 @@ describe('scene registry', () => {
   });
 
   it('names the known scenes for an unknown name', () => {
-    expect(() => getScene('airport')).toThrow('Unknown scene "airport"; expected one of: busstop, street');
+    expect(() => getScene('airport')).toThrow('Unknown scene "airport"; expected one of: busstop, street, metro');
   });
 });

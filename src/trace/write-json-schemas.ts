@@ -1,5 +1,5 @@
 /**
- * Writes data/schema/{config,trace}.schema.json from the zod schemas.
+ * Writes data/schema/{config,trace,observations}.schema.json from the zod schemas.
  * Run: npx tsx src/trace/write-json-schemas.ts (tests/trace/json-schemas.test.ts checks they are up to date).
  */
 import { mkdirSync, writeFileSync } from 'node:fs';

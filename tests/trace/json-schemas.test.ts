@@ -20,6 +20,17 @@ describe('published JSON Schemas (data/schema)', () => {
   const validTrace = ajv.compile(schemas['trace.schema.json'] as object);
   const validConfig = ajv.compile(schemas['config.schema.json'] as object);
 
+  it("the observations schema accepts the paper's observed tables and refuses a cell without its share", () => {
+    const valid = ajv.compile(schemas['observations.schema.json'] as object);
+    for (const f of ['study1.json', 'study2.json']) {
+      const o = JSON.parse(readFileSync(join(root, 'data', 'paper', f), 'utf8'));
+      expect(valid(o), JSON.stringify(valid.errors)).toBe(true);
+    }
+    const o = JSON.parse(readFileSync(join(root, 'data', 'paper', 'study1.json'), 'utf8'));
+    delete o.table1.cells[0].share;
+    expect(valid(o)).toBe(false);
+  });
+
   it('the trace schema accepts a valid trace and the config schema the defaults', () => {
     expect(validTrace(syntheticTrace()), JSON.stringify(validTrace.errors)).toBe(true);
     expect(validConfig(defaultConfig()), JSON.stringify(validConfig.errors)).toBe(true);

@@ -3,7 +3,7 @@ import { datan2, DEG, wrapAngle } from '../sim/math/det-math';
 import { table1KeyOf } from '../report/table1-report';
 import { table2RowOf } from '../report/table2-mapping';
 import type { Trace, TraceGaze, TraceTrack } from '../trace/trace-format';
-import { cellValue, LINGUISTIC_TYPES, ROW_VALUE, SCHEME_PROPERTY, TIER_TYPE, tierId, vocabularies, type Situation, type TierType } from './annotation-scheme';
+import { cellValue, LINGUISTIC_TYPES, parseCellValue, ROW_VALUE, SCHEME_PROPERTY, TIER_TYPE, tierId, vocabularies, type Situation, type TierType } from './annotation-scheme';
 import type { EafAnnotation, EafDocument, EafMedia, EafTier, EafTimeSlot } from './eaf-document';
 
 /** How realised angles are binned into the scheme's categories (data/annotation/export-bins.json). */
@@ -273,7 +273,13 @@ export function traceToEaf(trace: Trace, options: TraceToEafOptions = {}): EafEx
       annotations: gazeTier.anns.map((a, i) => ({ kind: 'ref', id: annId(), ref: a.id, previous: null, value: spans[i]!.child!, cveRef: null })),
     });
     if (situation === 'waiting') {
-      const present = (presenceBy.get(p.uid) ?? []).map((s) => ({ ...s, start: Math.max(from, s.start), end: Math.min(to, s.end) })).filter((s) => s.end > s.start);
+      // A gaze still open when the trace was taken (a live export) has no presence interval yet (it
+      // is emitted when the gaze ends); a look at a target was picked, so its target was present for it.
+      const open = gazes.filter((g) => g.endCause === null && g.direction === 'entity');
+      const openSpans = spans.filter((x) => open.some((g) => Math.max(from, ms(g.start)) === x.start && parseCellValue(x.value)));
+      const present = [...(presenceBy.get(p.uid) ?? []), ...openSpans.map((x) => ({ start: x.start, end: x.end, value: x.value }))]
+        .map((s) => ({ ...s, start: Math.max(from, s.start), end: Math.min(to, s.end) }))
+        .filter((s) => s.end > s.start);
       const spread = spreadOverTiers(present);
       if (spread.length === 0) addTier(TIER_TYPE.potentialTarget, participant, []);
       spread.forEach((tier, k) => addTier(TIER_TYPE.potentialTarget, participant, tier, k + 1));

@@ -1,4 +1,7 @@
+import { eafParts } from '../eaf/eaf-writer';
+import { traceToEaf } from '../eaf/trace-to-eaf';
 import type { SimConfig } from '../sim/config/config-schema';
+import { getScene, sceneNames } from '../sim/scene/scene-registry';
 import type { Trace } from '../trace/trace-format';
 import { buildChunkedBlob } from './chunked-blob';
 import { configFileText } from './config-file';
@@ -12,6 +15,7 @@ export const EXPORT_KINDS = {
   trace: { suffix: '.trace.json', type: 'application/json' },
   csv: { suffix: '.gazes.csv', type: 'text/csv' },
   bml: { suffix: '.gazes.bml.xml', type: 'application/xml' },
+  eaf: { suffix: '.eaf', type: 'application/xml' },
 } as const;
 export type ExportKind = keyof typeof EXPORT_KINDS;
 
@@ -22,9 +26,10 @@ export function configBlob(cfg: SimConfig): Blob {
 
 /**
  * The Blob of a trace export, built in chunks without freezing the page: the trace's canonical
- * JSON (format idle-gaze-trace, schema data/schema/trace.schema.json), its gazes as CSV, or
- * its gazes as BML 1.0 (with the tracks for offset angles and the realisation limits of its
- * configuration).
+ * JSON (format idle-gaze-trace, schema data/schema/trace.schema.json), its gazes as CSV, its
+ * gazes as BML 1.0 (with the tracks for offset angles and the realisation limits of its
+ * configuration), or the run as an ELAN EAF 3.0 file of the annotation scheme
+ * (docs/annotation-scheme.md; torso coded relative to the scene's camera).
  */
 export function traceExportBlob(kind: Exclude<ExportKind, 'config'>, trace: Trace, onProgress?: (pieces: number) => void): Promise<Blob> {
   const type = EXPORT_KINDS[kind].type;
@@ -38,5 +43,9 @@ export function traceExportBlob(kind: Exclude<ExportKind, 'config'>, trace: Trac
         gazesBmlParts(trace.gazes, { tracks: trace.tracks.subjects, limits: trace.config.realisation, scene: trace.scene, seed: trace.seed }),
         { type, onProgress },
       );
+    case 'eaf': {
+      const camera = sceneNames().includes(trace.scene) ? (getScene(trace.scene).camera ?? null) : null;
+      return buildChunkedBlob(eafParts(traceToEaf(trace, { camera }).doc), { type, onProgress });
+    }
   }
 }

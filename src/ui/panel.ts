@@ -10,6 +10,9 @@ import { loadStoredConfig, saveStoredConfig, type KeyValueStore } from '../io/co
 import { downloadBlob, exportStem } from '../io/download';
 import { configBlob, EXPORT_KINDS, traceExportBlob, type ExportKind } from '../io/export-files';
 import { MAX_CONFIG_BYTES, MAX_TRACE_BYTES, readTextLimited } from '../io/file-limits';
+import { observationsFromText } from '../observe/observations-file';
+import type { ObservedTables } from '../observe/observed-tables';
+import { isPaperName } from '../report/paper-tables';
 import { decodeShareFragment, encodeShareFragment, SHARE_PARAM } from '../io/share-link';
 import { AppPanelHost } from './app-panel-host';
 import { CONFIG_DOCS } from './config-docs';
@@ -22,7 +25,7 @@ import { NoticeArea } from './notice-area';
 import { buildLayout } from './panel-layout';
 import { PanelModel } from './panel-model';
 import { createPresetBar } from './preset-bar';
-import { presetCandidate, presetPatch, PRESET_LABELS, type PresetName } from './presets';
+import { observedPresets, presetCandidate, presetPatch, PRESET_LABELS } from './presets';
 import { RestartBanner } from './restart-banner';
 import { RunningStats } from './running-stats';
 import { createSection } from './section';
@@ -48,8 +51,9 @@ export interface PanelOptions {
  * (tooltips: note, unit, source); edits are validated on the whole candidate configuration and
  * applied at once (refused edits show a message at the field and change nothing); values that
  * need a restart wait behind a Restart button. Presets, reset, persistence (local storage),
- * share links (#config=...), exports (configuration, trace, CSV, BML), imports (configuration,
- * trace replay with a timeline) and a live chart beside the paper's numbers.
+ * share links (#config=...), exports (configuration, trace, CSV, BML, ELAN), imports (configuration,
+ * trace replay with a timeline, observations to compare with) and a live chart beside the paper's
+ * numbers or the imported observations.
  */
 export class Panel {
   readonly host: AppPanelHost;
@@ -59,6 +63,7 @@ export class Panel {
   private readonly banner: RestartBanner;
   private readonly stats: RunningStats;
   private readonly chart = new StatsChart();
+  private readonly statsSummary: HTMLElement | null;
   private readonly timeline: Timeline;
   private readonly io: ReturnType<typeof createIoBar>;
   private readonly timeScaleField: ReturnType<typeof createTimeScaleField>;
@@ -82,6 +87,7 @@ export class Panel {
       exportFile: (k) => this.exportFile(k),
       importConfig: (f) => this.importConfig(f),
       importTrace: (f) => this.importTrace(f),
+      importObservations: (f) => this.importObservations(f),
       shareLink: () => this.shareLink(),
     });
     this.timeScaleField = createTimeScaleField(this.host);
@@ -89,12 +95,13 @@ export class Panel {
 
     clearChildren(root);
     const statsSection = createSection('stats', 'Live statistics vs the paper', true);
+    this.statsSummary = statsSection.element.querySelector('summary');
     statsSection.body.appendChild(this.chart.element);
     root.append(
       h('h2', { className: 'panel-title', text: 'Model' }),
       this.notices.element,
       this.banner.element,
-      createPresetBar((n) => this.applyPreset(n), () => this.reset()),
+      createPresetBar((n) => this.applyPreset(n), () => this.reset(), observedPresets()),
       this.io.element,
       this.timeline.element,
       this.timeScaleField.element,
@@ -175,15 +182,16 @@ export class Panel {
     return true;
   }
 
-  private applyPreset(name: PresetName): void {
+  private applyPreset(name: string): void {
     const cfg = this.model.config;
     const patch = presetPatch(name, cfg.scene);
     if (!patch) {
       this.notices.show('warning', `No calibrated configuration for the scene "${cfg.scene}" yet (data/calibrated/${cfg.scene}.json; run npm run calibrate).`, 'change');
       return;
     }
-    if (this.applyCandidate(presetCandidate(patch, this.defaults, cfg), `Preset "${PRESET_LABELS[name]}"`)) {
-      this.notices.show('info', `Preset applied: ${PRESET_LABELS[name]}.`, 'preset');
+    const label = (PRESET_LABELS as Record<string, string>)[name] ?? name;
+    if (this.applyCandidate(presetCandidate(patch, this.defaults, cfg), `Preset "${label}"`)) {
+      this.notices.show('info', `Preset applied: ${label}.`, 'preset');
     }
   }
 
@@ -374,6 +382,27 @@ export class Panel {
     this.notices.show('info', `Replaying '${file.name}' (${replay.source.subjects.length} subjects, ${replay.trace.gazes.length} gazes, ${replay.source.durationS.toFixed(1)} s).`, 'import');
   }
 
+  /**
+   * Compares the live statistics with other observations (an ELAN file of the annotation scheme or
+   * an observed-tables JSON) for their situation, the paper's for the other; a file that does not
+   * follow the scheme changes nothing and its problem is shown (file, tier, time, value).
+   */
+  private async importObservations(file: File): Promise<void> {
+    const read = await readTextLimited(file, MAX_TRACE_BYTES);
+    if (!read.ok) return this.showImportMessage(`Observations not imported: ${read.message}`);
+    let observed: ObservedTables;
+    try {
+      observed = observationsFromText(file.name, read.text).observed;
+    } catch (e) {
+      return this.showImportMessage(`Observations not imported (nothing changed):\n${e instanceof Error ? e.message : String(e)}`);
+    }
+    this.showImportMessage(null);
+    this.stats.setObserved(observed);
+    this.drawChart();
+    const here = this.stats.situation === observed.situation;
+    this.notices.show('info', `Live statistics compared with '${file.name}' (${observed.subjects ?? '?'} ${observed.situation} subjects, ${(observed.observedS ?? 0).toFixed(0)} s observed)${here ? '' : `; they apply to ${observed.situation} scenes (this one is ${this.stats.situation}: still the paper's)`}.`, 'observations');
+  }
+
   private exitReplay(): void {
     if (!this.replay) return;
     this.replay = null;
@@ -402,8 +431,11 @@ export class Panel {
 
   private drawChart(): void {
     const what = this.stats.situation === 'walking' ? 'Share of gaze time per target (Table 2 without camera)' : 'Share of presence time looked at (Table 1)';
-    const title = this.replay ? `Replayed trace: ${what.charAt(0).toLowerCase()}${what.slice(1)}` : what;
-    this.chart.draw(this.stats.rows(), title, this.stats.gazes);
+    const ref = this.stats.observed;
+    const vs = isPaperName(ref.name) ? '' : ` vs ${ref.label}`;
+    const title = this.replay ? `Replayed trace: ${what.charAt(0).toLowerCase()}${what.slice(1)}${vs}` : `${what}${vs}`;
+    this.chart.draw(this.stats.rows(), title, this.stats.gazes, isPaperName(ref.name) ? 'paper' : 'observed');
+    if (this.statsSummary) this.statsSummary.textContent = isPaperName(ref.name) ? 'Live statistics vs the paper' : 'Live statistics vs the imported observations';
   }
 }
 

@@ -47,9 +47,38 @@ export function calibratedPatches(files: Record<string, unknown> = CALIBRATED_FI
   return out;
 }
 
+const PRESET_FILES = import.meta.glob('../../data/presets/*.json', { eager: true, import: 'default' }) as Record<string, unknown>;
+
+/** A preset `npm run calibrate --observed` wrote: calibrated to other observations for one scene. */
+export interface ObservedPreset {
+  name: string;
+  scenario: string;
+  /** The observations' label, for the button's tooltip. */
+  label: string;
+  patch: Record<string, unknown>;
+}
+
+/** The presets calibrated to other observations among data/presets/*.json (those with an `observed` and a `config`), by name. */
+export function observedPresets(files: Record<string, unknown> = PRESET_FILES): ObservedPreset[] {
+  const out: ObservedPreset[] = [];
+  for (const [file, content] of Object.entries(files)) {
+    if (!isPlainObject(content) || !isPlainObject(content.observed) || !isPlainObject(content.config)) continue;
+    const name = file.slice(file.lastIndexOf('/') + 1).replace(/\.json$/, '');
+    out.push({ name, scenario: String(content.scenario ?? ''), label: String(content.observed.label ?? name), patch: stripAnnotations(content.config) as Record<string, unknown> });
+  }
+  return out.sort((a, b) => a.name.localeCompare(b.name));
+}
+
 /** The patch of a preset for a scene, or null when there is none (no calibration for the scene yet). The calibrated preset holds every scene's calibration, the given scene's winning. */
-export function presetPatch(name: PresetName, scene: string, calibrated = calibratedPatches()): Record<string, unknown> | null {
-  switch (name) {
+export function presetPatch(name: PresetName | string, scene: string, calibrated = calibratedPatches(), observed = observedPresets()): Record<string, unknown> | null {
+  const extra = observed.find((p) => p.name === name);
+  // A preset calibrated to other observations: over every scene's calibration, as `npm run sim --preset` does.
+  if (extra) {
+    let base: Record<string, unknown> = {};
+    for (const n of Object.keys(calibrated).sort((a, b) => (a === extra.scenario ? 1 : b === extra.scenario ? -1 : a.localeCompare(b)))) base = mergeConfig(base, calibrated[n]);
+    return { ...mergeConfig(base, extra.patch), behaviour: 'model' };
+  }
+  switch (name as PresetName) {
     case 'paper':
       return stripAnnotations(paperJson) as Record<string, unknown>;
     case 'none':

@@ -9,7 +9,7 @@ const PAPER_COLOUR = '#e0a030';
 
 /**
  * A small live bar chart on a 2D canvas (no library): per target type, the simulated share
- * (blue) above the paper's (amber), and the mean durations as text. The rows are also kept
+ * (blue) above the paper's or the imported observations' (amber), and the mean durations as text. The rows are also kept
  * as text in a hidden table for assistive technology and tests.
  */
 export class StatsChart {
@@ -17,18 +17,21 @@ export class StatsChart {
   private readonly canvas: HTMLCanvasElement;
   private readonly caption: HTMLElement;
   private readonly table: HTMLTableElement;
+  private readonly refKey: HTMLElement;
 
   constructor() {
     this.canvas = h('canvas', { className: 'stats-canvas', attrs: { width: '320', height: '160', role: 'img', 'aria-label': 'share of gaze time per target type, simulation and paper' } });
     this.caption = h('div', { className: 'stats-caption' });
     this.table = h('table', { className: 'stats-table visually-hidden' });
-    const legend = h('div', { className: 'stats-legend' }, [h('span', { className: 'legend-key legend-sim', text: 'simulation' }), ' ', h('span', { className: 'legend-key legend-paper', text: 'paper' })]);
+    this.refKey = h('span', { className: 'legend-key legend-paper', text: 'paper' });
+    const legend = h('div', { className: 'stats-legend' }, [h('span', { className: 'legend-key legend-sim', text: 'simulation' }), ' ', this.refKey]);
     this.element = h('div', { className: 'stats-chart', id: 'stats-chart' }, [this.caption, this.canvas, legend, this.table]);
   }
 
-  /** Redraws for the given rows; `title` says what the share means. */
-  draw(rows: readonly StatsRow[], title: string, gazes: number): void {
+  /** Redraws for the given rows; `title` says what the share means, `ref` what the amber bars are (the paper, or observed). */
+  draw(rows: readonly StatsRow[], title: string, gazes: number, ref = 'paper'): void {
     this.caption.textContent = `${title} (${gazes} gazes)`;
+    this.refKey.textContent = ref;
     const dpr = typeof window !== 'undefined' ? Math.min(2, window.devicePixelRatio || 1) : 1;
     const cssW = 320;
     const cssH = rows.length * ROW_H + 4;
@@ -63,7 +66,7 @@ export class StatsChart {
       });
     }
     while (this.table.firstChild) this.table.removeChild(this.table.firstChild);
-    this.table.appendChild(h('tr', {}, ['type', 'share', 'paper share', 'mean s', 'paper mean s', 'gazes'].map((t) => h('th', { text: t }))));
+    this.table.appendChild(h('tr', {}, ['type', 'share', `${ref} share`, 'mean s', `${ref} mean s`, 'gazes'].map((t) => h('th', { text: t }))));
     for (const r of rows) {
       this.table.appendChild(h('tr', { attrs: { 'data-key': r.key } }, [r.label, fmtP(r.share), fmtP(r.paperShare), fmtS(r.meanS), fmtS(r.paperMeanS), String(r.count)].map((t) => h('td', { text: t }))));
     }

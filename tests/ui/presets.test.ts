@@ -3,7 +3,7 @@ import study1 from '../../data/paper/study1.json';
 import study2 from '../../data/paper/study2.json';
 import { defaultConfig, mergeConfig } from '../../src/sim/config/defaults';
 import { validateConfig } from '../../src/sim/config/validate-config';
-import { calibratedPatch, calibratedPatches, presetPatch } from '../../src/ui/presets';
+import { calibratedPatch, calibratedPatches, observedPresets, presetPatch } from '../../src/ui/presets';
 
 describe('presets (data/presets/*.json overlaid on the defaults)', () => {
   it('every preset gives a valid configuration', () => {
@@ -50,5 +50,16 @@ describe('presets (data/presets/*.json overlaid on the defaults)', () => {
       const r = validateConfig(mergeConfig(defaultConfig(), { ...patch, scene }));
       expect(r.ok, scene).toBe(true);
     }
+  });
+
+  it('presets calibrate --observed wrote: by name, over every scene\'s calibration, only files with observations and a config', () => {
+    const files = {
+      'x/paper.json': { walking: { look: 1 } },
+      'x/my-station.json': { scenario: 'metro', observed: { name: 'my-station', label: 'Observed: my-station.eaf' }, config: { waiting: { table: { social: { person: { look: 0.7 } } } } } },
+    };
+    const list = observedPresets(files);
+    expect(list.map((p) => [p.name, p.scenario, p.label])).toEqual([['my-station', 'metro', 'Observed: my-station.eaf']]);
+    const cal = calibratedPatches({ 'x/busstop.json': { config: { waiting: { table: { social: { person: { look: 0.4, avgS: 20 } } } } } } });
+    expect(presetPatch('my-station', 'metro', cal, list)).toEqual({ behaviour: 'model', waiting: { table: { social: { person: { look: 0.7, avgS: 20 } } } } });
   });
 });

@@ -1,4 +1,6 @@
 import { describe, expect, it } from 'vitest';
+import { parseObservedTables, type ObservedTables } from '../../src/observe/observed-tables';
+import { PAPER_STUDY1 } from '../../src/report/paper-tables';
 import { RunningStats, streetRowOf } from '../../src/ui/running-stats';
 import { gazeRecord } from '../io/trace-fixture';
 
@@ -20,6 +22,22 @@ describe('running statistics for the live chart', () => {
     expect([...rows.keys()]).toEqual(['sameGender', 'oppositeGender', 'shops', 'cars', 'ground', 'otherSide', 'unknown']);
     expect(rows.get('ground')!.paperMeanS).toBe(1.5);
     expect(s.gazes).toBe(3);
+  });
+
+  it('compares with imported observations for their situation, the paper for the other', () => {
+    const s = new RunningStats('waiting');
+    const other = JSON.parse(JSON.stringify(PAPER_STUDY1)) as ObservedTables;
+    other.name = 'elsewhere';
+    other.table1!.cells.find((c) => c.zone === 'social' && c.type === 'person')!.share = 0.3;
+    other.table1!.cells.find((c) => c.zone === 'social' && c.type === 'person')!.lookedS = 0.3 * 96.68;
+    s.setObserved(parseObservedTables(other));
+    expect(s.observed.name).toBe('elsewhere');
+    expect(s.rows().find((r) => r.key === 'social.person')!.paperShare).toBe(0.3);
+    s.reset('walking');
+    expect(s.observed.name).toBe('paper-study2');
+    s.setObserved(null);
+    s.reset('waiting');
+    expect(s.rows().find((r) => r.key === 'social.person')!.paperShare).toBe(0.47);
   });
 
   it("street rows follow the report's mapping: far side -> other side, other objects and ahead/left/right/random -> unknown", () => {

@@ -98,6 +98,21 @@ describe.each([
     expect(run.ex.droppedZeroLength).toBe(run.trace.gazes.filter((g) => g.direction !== 'none' && ms(g.end) <= ms(g.start)).length);
   });
 
+  it('a live trace (gazes still open, their presence not yet emitted) exports looks that are within a potential target', () => {
+    if (scene !== 'busstop') return;
+    // As the panel exports mid-run: the last look of each subject still open, without its presence interval.
+    const live = JSON.parse(JSON.stringify(run.trace)) as Trace;
+    const lastLook = new Map<number, (typeof live.gazes)[number]>();
+    for (const g of live.gazes) if (g.direction === 'entity') lastLook.set(g.agent, g);
+    for (const g of lastLook.values()) {
+      g.endCause = null;
+      live.presence = live.presence!.filter((x) => !(x.agent === g.agent && x.start === g.start));
+    }
+    const text = eafText(traceToEaf(live, { camera: getScene(scene).camera ?? null }).doc);
+    expect(eafFormatProblems(text)).toEqual([]);
+    expect(() => observationsFromEaf([{ name: 'live.eaf', doc: readEaf(text) }])).not.toThrow();
+  });
+
   it("reads back with observe to the report's figures: shares within 0.5 pp, durations within 1% (the round trip)", () => {
     const report = buildReport(run.trace);
     const o = run.observed.observed;

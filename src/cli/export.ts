@@ -13,10 +13,9 @@ import { traceToEaf } from '../eaf/trace-to-eaf';
 import { gazesBmlParts } from '../io/gazes-bml';
 import { gazesCsvParts } from '../io/gazes-csv';
 import { sceneNames, getScene } from '../sim/scene/scene-registry';
-import { TraceError } from '../trace/validate-trace';
 import { AtomicFile } from './atomic-file';
 import { parseArgs, UsageError, usageText, type OptionSpec } from './cli-args';
-import { readTraceFile } from './read-trace-file';
+import { readTraceArg } from './read-trace-file';
 
 const SPEC: Record<string, OptionSpec> = {
   format: { type: 'string', choices: ['eaf', 'csv', 'bml'], describe: 'eaf (ELAN 3.0, the annotation scheme), csv (one row per gaze) or bml (BML 1.0 gaze behaviours)' },
@@ -55,15 +54,7 @@ function main(argv: string[]): number {
       mediaSpec = { url: pathToFileURL(abs).href, mimeType: type, relativeUrl: `./${relative(dirname(resolve(o.out as string)), abs).split(/[\\/]/).map(encodeURIComponent).join('/')}`, timeOriginMs: (o['media-offset-ms'] as number | undefined) ?? null };
     }
     const file = positionals[0]!;
-    let trace;
-    try {
-      trace = readTraceFile(file);
-    } catch (e) {
-      if (e instanceof TraceError) throw new UsageError(`${file}: ${e.message}`);
-      const code = (e as NodeJS.ErrnoException).code;
-      if (code) throw new UsageError(`${file}: cannot read the file (${code})`);
-      throw e;
-    }
+    const trace = readTraceArg(file);
     out = new AtomicFile(o.out as string);
     const sink = out;
     for (const sig of ['SIGINT', 'SIGTERM'] as const) process.once(sig, () => { sink.abort(); process.exit(130); });

@@ -2,6 +2,8 @@ import { closeSync, openSync, readFileSync, readSync } from 'node:fs';
 import { NdjsonTraceReader } from '../trace/ndjson-reader';
 import type { Trace } from '../trace/trace-format';
 import { parseTraceText } from '../trace/trace-io';
+import { TraceError } from '../trace/validate-trace';
+import { UsageError } from './cli-args';
 
 /**
  * Reads a trace file, JSON or NDJSON (by extension `.ndjson`, else by its first line). NDJSON is
@@ -30,5 +32,17 @@ export function readTraceFile(path: string): Trace {
     return reader.finish();
   } finally {
     closeSync(fd);
+  }
+}
+
+/** readTraceFile for a command line: an invalid trace or a read error becomes a UsageError naming the file. */
+export function readTraceArg(path: string): Trace {
+  try {
+    return readTraceFile(path);
+  } catch (e) {
+    if (e instanceof TraceError) throw new UsageError(`${path}: ${e.message}`);
+    const code = (e as NodeJS.ErrnoException).code;
+    if (code) throw new UsageError(`${path}: cannot read the file (${code})`);
+    throw e;
   }
 }

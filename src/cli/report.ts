@@ -12,10 +12,9 @@ import { buildMultiRunReport } from '../report/across-runs';
 import { formatMultiRunReport } from '../report/multi-run-text';
 import type { ObservedTables } from '../observe/observed-tables';
 import { buildReport, formatReport, reportJson, type TraceReport } from '../report/trace-report';
-import { TraceError } from '../trace/validate-trace';
 import { parseArgs, UsageError, usageText, type OptionSpec } from './cli-args';
 import { asUsageError, readObservationsFile } from './read-observations';
-import { readTraceFile } from './read-trace-file';
+import { readTraceArg } from './read-trace-file';
 
 const SPEC: Record<string, OptionSpec> = {
   json: { type: 'boolean', describe: 'print one JSON object instead of text tables' },
@@ -28,15 +27,7 @@ const MAX_TRACES = 1000;
 
 /** The report of one trace file; a TraceError or a read error becomes a UsageError naming the file. */
 function reportOf(file: string, observed: ObservedTables | null): TraceReport {
-  let trace;
-  try {
-    trace = readTraceFile(file);
-  } catch (e) {
-    if (e instanceof TraceError) throw new UsageError(`${file}: ${e.message}`);
-    const code = (e as NodeJS.ErrnoException).code;
-    if (code) throw new UsageError(`${file}: cannot read the file (${code})`);
-    throw e;
-  }
+  const trace = readTraceArg(file);
   if (observed && observed.situation !== trace.situation) throw new UsageError(`--observed ${observed.name}: observations of ${observed.situation} subjects, but ${file} is a ${trace.situation} run; expected the same situation`);
   return buildReport(trace, observed);
 }

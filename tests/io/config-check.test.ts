@@ -89,7 +89,7 @@ describe('checkConfig: every kind of bad value is rejected with a message naming
   it('an unknown scene name, and a malformed one', () => {
     const unknown = rejected((c) => (c.scene = 'harbour'));
     expect(unknown[0]!.path).toBe('scene');
-    expect(unknown[0]!.message).toBe('scene: got "harbour"; unknown scene, expected one of busstop, street, metro');
+    expect(unknown[0]!.message).toBe('scene: got "harbour"; unknown scene, expected one of busstop, street');
     expect(rejected((c) => (c.scene = 'Bus Stop!'))[0]!.path).toBe('scene');
   });
 

@@ -122,6 +122,7 @@ describe('soak: one simulated hour with 1,000 people', () => {
     expect(scan.kinds.gaze).toBe(c.gazes);
     expect(scan.kinds.blink ?? 0).toBe(c.blinks);
     expect(scan.kinds.exposure ?? 0).toBe(c.exposures);
+    expect(scan.kinds.presence ?? 0).toBe(c.presence);
     expect(scan.kinds.person).toBe(c.people);
     expect(scan.end!.durationS).toBeCloseTo(HOUR_S, 3);
     expect(scan.kinds.gaze).toBe(report.gazeStarts);

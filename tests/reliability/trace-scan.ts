@@ -1,6 +1,6 @@
 import { createReadStream } from 'node:fs';
 import { createInterface } from 'node:readline';
-import { traceBlinkSchema, traceExposureSchema, traceGazeSchema, tracePersonSchema, traceTrackSchema } from '../../src/trace/trace-format';
+import { traceBlinkSchema, traceExposureSchema, traceGazeSchema, tracePersonSchema, tracePresenceSchema, traceTrackSchema } from '../../src/trace/trace-format';
 
 /** What reading the NDJSON trace back found. */
 export interface TraceScan {
@@ -46,7 +46,7 @@ export async function scanTrace(path: string, sampleHz: number, dt: number): Pro
     overlaps: [], maxGapS: 0, sumGazeS: 0, sumGapS: 0, subjectsWithoutGazesOver1s: 0, gapsOverStep: 0, gapExamples: [], maxFirstGazeDelayS: 0, outOfOrder: 0, trackProblems: [], subjects: 0, subjectsWithoutGazes: 0, exposures: 0, bornS: new Map(),
   };
   const schemas: Record<string, { safeParse(v: unknown): { success: boolean; error?: { issues: { path: PropertyKey[]; message: string }[] } } }> = {
-    gaze: traceGazeSchema, blink: traceBlinkSchema, exposure: traceExposureSchema, person: tracePersonSchema, track: traceTrackSchema,
+    gaze: traceGazeSchema, blink: traceBlinkSchema, exposure: traceExposureSchema, presence: tracePresenceSchema, person: tracePersonSchema, track: traceTrackSchema,
   };
   const lastEnd = new Map<number, number>();
   const firstStart = new Map<number, number>();
